@@ -1,0 +1,47 @@
+title: "tbal: tethered and high-altitude balloons, reproduced"
+author: "The tbal authors"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns: [".venv/*", "_build/*", "benchmarks/*", "tests/*", "README.md"]
+
+execute:
+  # Cached execution; `make book` clears the cache whenever tbal's code or data
+  # change, so a build never publishes outputs computed by an older tbal.
+  execute_notebooks: cache
+  cache: _build/.jupyter_cache
+  timeout: 600
+  allow_errors: false
+  raise_on_error: true
+  stderr_output: show
+
+bibtex_bibfiles:
+  - book/references.bib
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  config:
+    numfig: true
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    nb_merge_streams: true
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    html_show_copyright: false
+    mathjax_path: https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js

@@ -1,0 +1,167 @@
+"""The reports' published numbers, as printed, with provenance.
+
+Each CSV file in ``tbal/data/published/`` holds one published table (or a
+group of numbers quoted in a report's text) in long form, one number a line::
+
+    report,table,row,column,value,unit,printed,note
+
+``value`` is the number the report means; where OCR garbled it or the report
+misprinted it, ``printed`` holds what the text shows and ``note`` the
+evidence for the correction.  Those rows make up the book's errata
+(:func:`errata`), so a correction cannot be made without being listed.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib import resources
+
+import pandas as pd
+
+__all__ = ["COLUMNS", "all_numbers", "table", "wide", "value", "errata", "tables"]
+
+#: columns of every published-number CSV.
+COLUMNS: tuple[str, ...] = (
+    "report", "table", "row", "column", "value", "unit", "printed", "note",
+)
+
+
+@lru_cache(maxsize=1)
+def _load() -> pd.DataFrame:
+    frames = []
+    folder = resources.files("tbal") / "data" / "published"
+    for entry in sorted(folder.iterdir(), key=lambda e: e.name):
+        if not entry.name.endswith(".csv"):
+            continue
+        with entry.open("r", encoding="utf-8") as fh:
+            df = pd.read_csv(
+                fh, dtype={c: str for c in COLUMNS if c != "value"}, keep_default_na=False
+            )
+        missing = set(COLUMNS) - set(df.columns)
+        if missing:
+            raise ValueError(f"{entry.name}: missing columns {sorted(missing)}")
+        df = df.loc[:, list(COLUMNS)]
+        df["value"] = pd.to_numeric(df["value"], errors="raise")
+        df["file"] = entry.name
+        frames.append(df)
+    if not frames:
+        return pd.DataFrame(columns=[*COLUMNS, "file"])
+    out = pd.concat(frames, ignore_index=True)
+    dup = out.duplicated(["report", "table", "row", "column"], keep=False)
+    if dup.any():
+        first = out.loc[dup, ["report", "table", "row", "column"]].iloc[0].tolist()
+        raise ValueError(f"published number listed twice: {first}")
+    return out
+
+
+def all_numbers() -> pd.DataFrame:
+    """Every published number of every report.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``report, table, row, column, value, unit, printed, note, file``.
+    """
+    return _load().copy()
+
+
+def tables() -> pd.DataFrame:
+    """The (report, table) pairs that have published numbers, with their row counts.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``report, table, numbers``.
+    """
+    df = _load()
+    return df.groupby(["report", "table"]).size().rename("numbers").reset_index()
+
+
+def table(report: str, table: str) -> pd.DataFrame:
+    """The published numbers of one table, long form.
+
+    Parameters
+    ----------
+    report : str
+        Report id, ``"R1"`` .. ``"R4"``.
+    table : str
+        Table id as the report names it, e.g. ``"I"``, ``"XIII"``, ``"wind"``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows of that table, in file order.
+
+    Raises
+    ------
+    ValueError
+        If no such table is registered (the message lists those that are).
+    """
+    df = _load()
+    sel = df[(df["report"] == report) & (df["table"] == table)]
+    if sel.empty:
+        have = sorted({f"{r}/{t}" for r, t in zip(df["report"], df["table"])})
+        raise ValueError(f"no published table {report}/{table}; available: {have}")
+    return sel.reset_index(drop=True)
+
+
+def wide(report: str, table_id: str) -> pd.DataFrame:
+    """The published numbers of one table pivoted to its printed layout.
+
+    Parameters
+    ----------
+    report : str
+        Report id.
+    table_id : str
+        Table id.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``row`` (in file order), one column per printed column.
+    """
+    df = table(report, table_id)
+    rows = list(dict.fromkeys(df["row"]))
+    cols = list(dict.fromkeys(df["column"]))
+    out = df.pivot(index="row", columns="column", values="value")
+    return out.reindex(index=rows, columns=cols)
+
+
+def value(report: str, table_id: str, row: str, column: str) -> float:
+    """One published number.
+
+    Parameters
+    ----------
+    report, table_id, row, column : str
+        Its provenance.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If it is not registered.
+    """
+    df = table(report, table_id)
+    sel = df[(df["row"] == str(row)) & (df["column"] == str(column))]
+    if sel.empty:
+        raise ValueError(f"no published number {report}/{table_id} row={row!r} column={column!r}")
+    return float(sel["value"].iloc[0])
+
+
+def errata() -> pd.DataFrame:
+    """Every correction made to a printed value.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``report, table, row, column, printed, corrected, unit, evidence``.
+    """
+    df = _load()
+    sel = df[df["printed"].str.len() > 0]
+    out = sel.rename(columns={"value": "corrected", "note": "evidence"})
+    return out[
+        ["report", "table", "row", "column", "printed", "corrected", "unit", "evidence"]
+    ].reset_index(drop=True)

@@ -1,0 +1,1 @@
+"""Registered reproductions: one module per chapter, imported by :mod:`tbal.scorecard`."""

@@ -1,0 +1,191 @@
+"""Wind profiles: R1's operational and survival design winds, and tabulated profiles.
+
+R1 §I specifies an operational wind of 10, 31, 40 and 54 knots at sea level,
+5,000, 10,000 and 20,000 ft, fitted by ``v = 0.8794 (h + 350)^0.415`` knots,
+and a survival wind of 1.3 times the operational one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .units import DEG, KNOT_FPS
+from .validation import check_array, scalar_or_array
+
+__all__ = [
+    "SURVIVAL_FACTOR",
+    "operational_wind_knots",
+    "survival_wind_knots",
+    "operational_wind_fps",
+    "survival_wind_fps",
+    "TabulatedWind",
+]
+
+#: survival wind / operational wind (R1 §I).
+SURVIVAL_FACTOR: float = 1.3
+_MIN_ALT_FT = -350.0
+_MAX_ALT_FT = 155_000.0
+
+
+def operational_wind_knots(altitude_ft: ArrayLike) -> float | np.ndarray:
+    """R1 operational wind profile, ``0.8794 (h + 350)^0.415``.
+
+    Parameters
+    ----------
+    altitude_ft : float or array_like
+        Altitude above mean sea level, ft, in (-350, 155,000].
+
+    Returns
+    -------
+    float or ndarray
+        Wind speed, knots.
+
+    Raises
+    ------
+    ValueError
+        If an altitude is at or below -350 ft (where the fit has no value) or above
+        155,000 ft.
+    """
+    h = check_array(
+        altitude_ft, "altitude_ft", _MIN_ALT_FT, _MAX_ALT_FT, lo_open=True, unit="ft"
+    )
+    return scalar_or_array(0.8794 * (h + 350.0) ** 0.415, altitude_ft)
+
+
+def survival_wind_knots(altitude_ft: ArrayLike) -> float | np.ndarray:
+    """R1 survival wind: 1.3 times the operational wind.
+
+    Parameters
+    ----------
+    altitude_ft : float or array_like
+        Altitude above mean sea level, ft.
+
+    Returns
+    -------
+    float or ndarray
+        Wind speed, knots.
+    """
+    return SURVIVAL_FACTOR * operational_wind_knots(altitude_ft)
+
+
+def operational_wind_fps(altitude_ft: ArrayLike) -> float | np.ndarray:
+    """R1 operational wind profile in ft/s (the default wind of :mod:`tbal.cable`).
+
+    Parameters
+    ----------
+    altitude_ft : float or array_like
+        Altitude above mean sea level, ft.
+
+    Returns
+    -------
+    float or ndarray
+        Wind speed, ft/s.
+    """
+    return operational_wind_knots(altitude_ft) * KNOT_FPS
+
+
+def survival_wind_fps(altitude_ft: ArrayLike) -> float | np.ndarray:
+    """R1 survival wind profile in ft/s.
+
+    Parameters
+    ----------
+    altitude_ft : float or array_like
+        Altitude above mean sea level, ft.
+
+    Returns
+    -------
+    float or ndarray
+        Wind speed, ft/s.
+    """
+    return survival_wind_knots(altitude_ft) * KNOT_FPS
+
+
+@dataclass(frozen=True)
+class TabulatedWind:
+    """A wind profile given at discrete altitudes, linearly interpolated.
+
+    Calling the profile returns the speed; :meth:`direction_rad` returns the
+    direction the wind blows toward, measured from the x axis.
+
+    Parameters
+    ----------
+    altitudes_ft : sequence of float
+        Strictly increasing altitudes, ft.
+    speeds_fps : sequence of float
+        Wind speed at each altitude (≥ 0), ft/s.
+    directions_deg : sequence of float, optional
+        Wind direction at each altitude, degrees; zero everywhere if omitted.
+
+    Examples
+    --------
+    >>> w = TabulatedWind([0.0, 1000.0], [6.0, 16.0])
+    >>> w(500.0)
+    11.0
+    """
+
+    altitudes_ft: tuple[float, ...]
+    speeds_fps: tuple[float, ...]
+    directions_deg: tuple[float, ...] | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        h = check_array(self.altitudes_ft, "altitudes_ft")
+        v = check_array(self.speeds_fps, "speeds_fps", 0.0, np.inf, unit="ft/s")
+        if h.ndim != 1 or h.size < 2:
+            raise ValueError("altitudes_ft must be a 1-D sequence of at least 2 altitudes")
+        if v.shape != h.shape:
+            raise ValueError(
+                f"speeds_fps must have one value per altitude ({h.size}), got {v.size}"
+            )
+        if np.any(np.diff(h) <= 0):
+            raise ValueError("altitudes_ft must be strictly increasing")
+        object.__setattr__(self, "altitudes_ft", tuple(float(x) for x in h))
+        object.__setattr__(self, "speeds_fps", tuple(float(x) for x in v))
+        if self.directions_deg is not None:
+            d = check_array(self.directions_deg, "directions_deg")
+            if d.shape != h.shape:
+                raise ValueError(
+                    f"directions_deg must have one value per altitude ({h.size}), got {d.size}"
+                )
+            object.__setattr__(self, "directions_deg", tuple(float(x) for x in d))
+
+    @property
+    def range_ft(self) -> tuple[float, float]:
+        """Lowest and highest tabulated altitude, ft."""
+        return self.altitudes_ft[0], self.altitudes_ft[-1]
+
+    def _check(self, altitude_ft: ArrayLike) -> np.ndarray:
+        lo, hi = self.range_ft
+        return check_array(altitude_ft, "altitude_ft", lo, hi, unit="ft")
+
+    def __call__(self, altitude_ft: ArrayLike) -> float | np.ndarray:
+        """Wind speed at ``altitude_ft`` (ft), ft/s; ValueError outside the table."""
+        h = self._check(altitude_ft)
+        return scalar_or_array(np.interp(h, self.altitudes_ft, self.speeds_fps), altitude_ft)
+
+    def direction_rad(self, altitude_ft: ArrayLike) -> float | np.ndarray:
+        """Wind direction at ``altitude_ft`` (ft), rad (0 if no directions were given)."""
+        h = self._check(altitude_ft)
+        if self.directions_deg is None:
+            return scalar_or_array(np.zeros_like(h), altitude_ft)
+        d = np.interp(h, self.altitudes_ft, self.directions_deg) * DEG
+        return scalar_or_array(d, altitude_ft)
+
+    def scaled(self, factor: float) -> "TabulatedWind":
+        """The same profile with every speed multiplied by ``factor`` (≥ 0).
+
+        Parameters
+        ----------
+        factor : float
+            Speed scale factor.
+
+        Returns
+        -------
+        TabulatedWind
+        """
+        f = float(check_array(factor, "factor", 0.0, np.inf))
+        return TabulatedWind(
+            self.altitudes_ft, tuple(f * v for v in self.speeds_fps), self.directions_deg
+        )
