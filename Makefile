@@ -1,12 +1,31 @@
-# tbal — build the book and run the tests.  Both targets set up .venv first.
+# tbal — build the book and run the tests.  Every target sets up .venv first,
+# from requirements.txt, with nothing but Python 3.11 installed.
+#   make book    the warning-free book in _build/html
+#   make test    unit tests, every notebook (nbval), the book, then the browser test
+#   make bench   benchmarks/run.py (timings and ratios, one run)
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
+# MathJax 3 comes from the pinned django-static-mathjax package and is served
+# from the book's own _static/mathjax (see html_static_path in _config.yml), so
+# the math renders with no network.  It lives in the venv so `make clean` keeps it.
+STATIC  := $(VENV)/share/tbal-static
+MATHJAX := $(STATIC)/mathjax/tex-mml-chtml.js
+FAVICON := $(STATIC)/favicon.svg
+
+# The execution cache is dropped whenever tbal's code or data change, so a
+# cached build never publishes outputs computed by an older tbal.
+CACHE     := _build/.jupyter_cache
+TBAL_HASH := _build/.tbal-hash
+
+# MPLBACKEND must NOT be exported: with it set, the notebook kernels use Agg instead of
+# the inline backend and the book's figures silently disappear (tests/conftest.py sets
+# Agg for the unit tests itself).
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book test unit notebooks bench clean venv
+.PHONY: book test unit notebooks browser bench clean venv static cache-check
 
 venv: $(STAMP)
 
@@ -17,19 +36,49 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
 	touch $(STAMP)
 
-book: $(STAMP)
+static: $(MATHJAX) $(FAVICON)
+
+$(MATHJAX): $(STAMP)
+	rm -rf $(STATIC)/mathjax
+	mkdir -p $(STATIC)
+	cp -r "$$($(BIN)/python -c 'import mathjax, pathlib; print(pathlib.Path(mathjax.__file__).parent / "static" / "mathjax" / "es5")')" $(STATIC)/mathjax
+	touch $(MATHJAX)
+
+# a tethered balloon as the site icon (without one, every page load logs a 404)
+$(FAVICON):
+	mkdir -p $(STATIC)
+	printf '%s\n' '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 32 32">' \
+	  '<path d="M14 19 L24 31" stroke="#444" stroke-width="1.5"/>' \
+	  '<ellipse cx="13" cy="11" rx="12" ry="7.5" fill="#b03a2e"/>' \
+	  '<path d="M2 11 L-1 6 M2 11 L-1 16" stroke="#b03a2e" stroke-width="2"/></svg>' > $@
+
+cache-check:
+	@mkdir -p _build
+	@new=$$(find tbal -type f \( -name '*.py' -o -name '*.csv' -o -name '*.toml' \) \
+	        -not -path '*/__pycache__/*' | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1); \
+	old=$$(cat $(TBAL_HASH) 2>/dev/null || true); \
+	if [ "$$new" != "$$old" ]; then \
+	    if [ -d $(CACHE) ]; then echo "tbal changed: clearing $(CACHE)"; fi; \
+	    rm -rf $(CACHE); echo "$$new" > $(TBAL_HASH); \
+	fi
+
+book: $(STAMP) static cache-check
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
 unit: $(STAMP)
-	MPLBACKEND=Agg $(BIN)/python -m pytest tests/ -m "not browser"
+	$(BIN)/python -m pytest tests/ -m "not browser"
 
 notebooks: $(STAMP)
 	$(BIN)/python -m pytest --nbval-lax --nbval-current-env -p no:cacheprovider book/
 
-test: unit notebooks book
-	$(BIN)/python -m pytest tests/ -m browser
+# the browser test fails (rather than skips) here if the build or chromium is missing
+browser: $(STAMP)
+	TBAL_BROWSER_REQUIRED=1 $(BIN)/python -m pytest tests/ -m browser
 
-bench: $(STAMP)
+test: unit notebooks book
+	TBAL_BROWSER_REQUIRED=1 $(BIN)/python -m pytest tests/ -m browser
+
+bench: $(STAMP) static
 	$(BIN)/python benchmarks/run.py
 
 clean:

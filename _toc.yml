@@ -5,6 +5,10 @@ parts:
     numbered: true
     chapters:
       - file: book/r1/s1_introduction
+  - caption: "R4 — Generalized model of a high-altitude balloon system (LACATE)"
+    numbered: true
+    chapters:
+      - file: book/r4/generalized_model
   - caption: "Results"
     chapters:
       - file: book/scorecard
