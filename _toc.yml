@@ -5,6 +5,9 @@ parts:
     numbered: true
     chapters:
       - file: book/r1/s1_introduction
+      - file: book/r1/s5_tether_cables
+      - file: book/r1/s7_cable_profiles
+      - file: book/r1/appendix_i_cable_analysis
   - caption: "R4 — Generalized model of a high-altitude balloon system (LACATE)"
     numbered: true
     chapters:
