@@ -8,6 +8,12 @@ parts:
       - file: book/r1/s5_tether_cables
       - file: book/r1/s7_cable_profiles
       - file: book/r1/appendix_i_cable_analysis
+  - caption: "R2 — Experimental and analytical determination of stability parameters (Langley, 1973)"
+    numbered: true
+    chapters:
+      - file: book/r2/aerostatics
+      - file: book/r2/masses_inertias
+      - file: book/r2/aero_coefficients
   - caption: "R4 — Generalized model of a high-altitude balloon system (LACATE)"
     numbered: true
     chapters:
