@@ -29,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .units import FT_M, G0_FPS2, G0_MS2, PSF_PA, SLUG_FT3_KG_M3
+from .units import FT_M, G0_FPS2, G0_MS2, PSF_PA, SLUG_FT3_KG_M3, SLUG_KG
 from .validation import check_array, scalar_or_array
 
 __all__ = [
@@ -47,6 +47,8 @@ __all__ = [
     "helium_unit_lift",
     "gas_density",
     "indicated_airspeed",
+    "viscosity",
+    "reynolds_number",
 ]
 
 #: universal gas constant used by the 1962 standard, J/(kmol K).
@@ -310,3 +312,55 @@ def indicated_airspeed(true_airspeed: ArrayLike, altitude_ft: ArrayLike) -> floa
     out = v * np.sqrt(sigma)
     like = np.broadcast_arrays(v, sigma)[0]
     return scalar_or_array(out, like if np.ndim(true_airspeed) or np.ndim(altitude_ft) else 0.0)
+
+
+#: Sutherland constants of the 1962 standard for air: β (kg/(m s K^½)) and S (K).
+_SUTHERLAND_BETA: float = 1.458e-6
+_SUTHERLAND_S_K: float = 110.4
+
+
+def viscosity(altitude_ft: ArrayLike) -> float | np.ndarray:
+    """Dynamic viscosity of air, Sutherland's law of the 1962 standard.
+
+    ``μ = β T^{3/2} / (T + S)`` with β = 1.458e-6 kg/(m s K^½) and S = 110.4 K.
+
+    Parameters
+    ----------
+    altitude_ft : float or array_like
+        Geometric altitude above mean sea level, ft.
+
+    Returns
+    -------
+    float or ndarray
+        Dynamic viscosity, slug/(ft s) (= lb s/ft²).
+    """
+    t, _ = _state_si(altitude_ft)
+    mu_si = _SUTHERLAND_BETA * t**1.5 / (t + _SUTHERLAND_S_K)
+    return scalar_or_array(mu_si * FT_M / SLUG_KG, altitude_ft)
+
+
+def reynolds_number(
+    speed_fps: ArrayLike, length_ft: ArrayLike, altitude_ft: ArrayLike
+) -> float | np.ndarray:
+    """Reynolds number ``ρ V l / μ`` in the standard atmosphere.
+
+    Parameters
+    ----------
+    speed_fps : float or array_like
+        Speed (≥ 0), ft/s.
+    length_ft : float or array_like
+        Reference length (> 0), ft — e.g. a cable diameter or a hull length.
+    altitude_ft : float or array_like
+        Geometric altitude above mean sea level, ft.
+
+    Returns
+    -------
+    float or ndarray
+        Reynolds number, dimensionless.
+    """
+    v = check_array(speed_fps, "speed_fps", 0.0, np.inf, unit="ft/s")
+    ell = check_array(length_ft, "length_ft", 0.0, np.inf, lo_open=True, unit="ft")
+    rho = np.asarray(density(altitude_ft))
+    mu = np.asarray(viscosity(altitude_ft))
+    out = rho * v * ell / mu
+    return scalar_or_array(out, out if out.ndim else 0.0)

@@ -101,3 +101,20 @@ def test_bad_purity(purity):
 def test_bad_airspeed():
     with pytest.raises(ValueError, match="true_airspeed"):
         atm.indicated_airspeed(-1.0, 0.0)
+
+
+def test_viscosity_and_reynolds():
+    # 1962 standard: 1.7894e-5 kg/(m s) at sea level, 1.4216e-5 at 11 km'
+    from tbal.units import FT_M, SLUG_KG
+
+    to_si = SLUG_KG / FT_M
+    assert_allclose(atm.viscosity(0.0) * to_si, 1.7894e-5, rtol=2e-4)
+    assert_allclose(atm.viscosity(_geometric_ft(11000.0)) * to_si, 1.4216e-5, rtol=2e-4)
+    re = atm.reynolds_number(30.0, 0.05, 5000.0)
+    assert_allclose(re, atm.density(5000.0) * 30.0 * 0.05 / atm.viscosity(5000.0), rtol=1e-12)
+    assert isinstance(re, float)
+    assert atm.reynolds_number([10.0, 20.0], 1.0, 0.0).shape == (2,)
+    with pytest.raises(ValueError, match="length_ft"):
+        atm.reynolds_number(10.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match="speed_fps"):
+        atm.reynolds_number(-1.0, 1.0, 0.0)
