@@ -5,9 +5,12 @@ parts:
     numbered: true
     chapters:
       - file: book/r1/s1_introduction
+      - file: book/r1/s2_balloon_types
       - file: book/r1/s5_tether_cables
+      - file: book/r1/s6_balloon_cable_systems
       - file: book/r1/s7_cable_profiles
       - file: book/r1/appendix_i_cable_analysis
+      - file: book/r1/appendix_ii_weight_analysis
   - caption: "R2 — Experimental and analytical determination of stability parameters (Langley, 1973)"
     numbered: true
     chapters:
