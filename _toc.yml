@@ -6,6 +6,8 @@ parts:
     chapters:
       - file: book/r1/s1_introduction
       - file: book/r1/s2_balloon_types
+      - file: book/r1/s3_mass_characteristics
+      - file: book/r1/s4_aero_derivatives
       - file: book/r1/s5_tether_cables
       - file: book/r1/s6_balloon_cable_systems
       - file: book/r1/s7_cable_profiles

@@ -161,12 +161,40 @@ class TabulatedWind:
         return check_array(altitude_ft, "altitude_ft", lo, hi, unit="ft")
 
     def __call__(self, altitude_ft: ArrayLike) -> float | np.ndarray:
-        """Wind speed at ``altitude_ft`` (ft), ft/s; ValueError outside the table."""
+        """Wind speed at an altitude, linearly interpolated.
+
+        Parameters
+        ----------
+        altitude_ft : float or array_like
+            Altitude within the tabulated range, ft.
+
+        Returns
+        -------
+        float or ndarray
+            Wind speed, ft/s.
+
+        Raises
+        ------
+        ValueError
+            If an altitude lies outside the table.
+        """
         h = self._check(altitude_ft)
         return scalar_or_array(np.interp(h, self.altitudes_ft, self.speeds_fps), altitude_ft)
 
     def direction_rad(self, altitude_ft: ArrayLike) -> float | np.ndarray:
-        """Wind direction at ``altitude_ft`` (ft), rad (0 if no directions were given)."""
+        """Wind direction at an altitude, linearly interpolated.
+
+        Parameters
+        ----------
+        altitude_ft : float or array_like
+            Altitude within the tabulated range, ft.
+
+        Returns
+        -------
+        float or ndarray
+            Direction the wind blows toward, from the x axis, rad (0 where the
+            profile has no directions).
+        """
         h = self._check(altitude_ft)
         if self.directions_deg is None:
             return scalar_or_array(np.zeros_like(h), altitude_ft)
