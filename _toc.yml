@@ -19,6 +19,11 @@ parts:
       - file: book/r2/aerostatics
       - file: book/r2/masses_inertias
       - file: book/r2/aero_coefficients
+  - caption: "R3 — Analytical and experimental dynamic behaviour of tethered balloons (Goodyear, 1973)"
+    numbered: true
+    chapters:
+      - file: book/r3/s2_techniques
+      - file: book/r3/s3_test_balloon
   - caption: "R4 — Generalized model of a high-altitude balloon system (LACATE)"
     numbered: true
     chapters:
