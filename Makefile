@@ -63,7 +63,7 @@ cache-check:
 	fi
 
 book: $(STAMP) static cache-check
-	$(BIN)/jupyter-book build . -W -n --keep-going
+	env -u MPLBACKEND $(BIN)/jupyter-book build . -W -n --keep-going
 
 unit: $(STAMP)
 	$(BIN)/python -m pytest tests/ -m "not browser"
@@ -79,7 +79,7 @@ test: unit notebooks book
 	TBAL_BROWSER_REQUIRED=1 $(BIN)/python -m pytest tests/ -m browser
 
 bench: $(STAMP) static
-	$(BIN)/python benchmarks/run.py
+	env -u MPLBACKEND $(BIN)/python benchmarks/run.py
 
 clean:
 	rm -rf _build

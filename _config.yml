@@ -29,6 +29,7 @@ html:
   use_issues_button: false
   use_edit_page_button: false
   home_page_in_navbar: true
+  favicon: .venv/share/tbal-static/favicon.svg   # written by the Makefile
 
 launch_buttons:
   notebook_interface: classic
@@ -37,11 +38,23 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  # tbal.bookext: drops the duplicate inline scripts Sphinx 7.4 writes for
+  # sphinx-thebe (a JavaScript SyntaxError in every page otherwise)
+  extra_extensions:
+    - tbal.bookext
   config:
+    # the theme's colour mode when the reader has chosen none (else the theme
+    # logs "invalid theme mode" to the console)
+    html_context:
+      default_mode: auto
     numfig: true
     bibtex_reference_style: author_year
     bibtex_default_style: plain
     nb_merge_streams: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
     html_show_copyright: false
-    mathjax_path: https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
+    # MathJax 3 from the pinned django-static-mathjax package, copied by the
+    # Makefile into .venv/share/tbal-static and served from _static/mathjax:
+    # the book renders its math with no network.
+    html_static_path: [".venv/share/tbal-static"]
+    mathjax_path: mathjax/tex-mml-chtml.js

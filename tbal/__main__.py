@@ -1,0 +1,12 @@
+"""``python -m tbal``: the command line (see :mod:`tbal.cli`)."""
+
+from __future__ import annotations
+
+import sys
+
+from .cli import main
+
+__all__ = ["main"]
+
+if __name__ == "__main__":
+    sys.exit(main())

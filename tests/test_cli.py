@@ -1,0 +1,339 @@
+"""The command line: every command, its formats, its help and its errors."""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+from numpy.testing import assert_allclose
+
+from tbal import atmosphere, cli, progress
+from tbal import scorecard as sc
+
+COMMANDS = ["atmosphere", "cable", "weight", "system", "size", "modes", "scorecard", "rerun", "cases"]
+
+
+def run(*argv: str) -> tuple[int, str]:
+    out = io.StringIO()
+    code = cli.main(list(argv), out=out)
+    return code, out.getvalue()
+
+
+def test_every_command_is_available():
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(COMMANDS) <= set(sub.choices)
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_help_has_an_example(command, capsys):
+    with pytest.raises(SystemExit) as exc:
+        cli.main([command, "--help"])
+    assert exc.value.code == 0
+    text = capsys.readouterr().out
+    assert "example:" in text and f"tbal {command}" in text
+    assert "--format" in text
+
+
+def test_no_command_prints_help():
+    code, text = run()
+    assert code == 2 and "commands" in text
+
+
+def test_module_entry_point_runs():
+    proc = subprocess.run([sys.executable, "-m", "tbal", "atmosphere", "--altitude-ft", "0"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert "288.15" in proc.stdout
+
+
+# ----------------------------------------------------------------------------- atmosphere
+
+
+def test_atmosphere_csv_matches_the_model():
+    code, text = run("atmosphere", "--altitude-ft", "0", "5000", "36089", "--purity", "0.97",
+                     "--format", "csv")
+    assert code == 0
+    df = pd.read_csv(io.StringIO(text))
+    h = np.array([0.0, 5000.0, 36089.0])
+    assert_allclose(df["altitude_ft"], h)
+    assert_allclose(df["density_slug_ft3"], atmosphere.density(h), rtol=1e-12)
+    assert_allclose(df["helium_lift_lb_ft3"], atmosphere.helium_unit_lift(h, 0.97), rtol=1e-12)
+
+
+def test_atmosphere_sweep_json():
+    code, text = run("atmosphere", "--from-ft", "0", "--to-ft", "2000", "--step-ft", "500",
+                     "--format", "json")
+    assert code == 0
+    records = json.loads(text)
+    assert [r["altitude_ft"] for r in records] == [0, 500, 1000, 1500, 2000]
+    assert records[0]["temperature_K"] == pytest.approx(288.15)
+
+
+def test_atmosphere_table_is_readable():
+    code, text = run("atmosphere", "--altitude-ft", "0")
+    lines = text.splitlines()
+    assert code == 0 and lines[0].split()[0] == "altitude_ft" and set(lines[1]) <= {"-", " "}
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--altitude-ft", "1e6"], "altitude_ft"),
+        (["--purity", "1.5"], "purity"),
+        (["--step-ft", "0"], "--step-ft"),
+        (["--from-ft", "10", "--to-ft", "0"], "--to-ft"),
+    ],
+)
+def test_atmosphere_bad_input(argv, message, capsys):
+    code, _ = run("atmosphere", *argv)
+    assert code == 2
+    assert message in capsys.readouterr().err
+
+
+def test_unknown_format_is_a_usage_error():
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["atmosphere", "--format", "xml"])
+    assert exc.value.code == 2
+
+
+# ----------------------------------------------------------------------------- scorecard
+
+
+def test_scorecard_prints_rows_and_counts():
+    code, text = run("scorecard", "--report", "R1", "--table", "I")
+    assert code == 0
+    assert "status counts per report" in text and "exact" in text
+
+
+def test_scorecard_json_has_rows_and_summary():
+    code, text = run("scorecard", "--report", "R1", "--table", "wind", "--format", "json")
+    data = json.loads(text)
+    assert code == 0
+    assert len(data["scorecard"]) == len(sc.scorecard("R1", "wind"))
+    counts = data["status counts per report"][0]
+    assert counts["report"] == "R1" and counts["total"] == len(data["scorecard"])
+
+
+def test_scorecard_summary_only_csv():
+    code, text = run("scorecard", "--report", "R1", "--summary-only", "--format", "csv")
+    df = pd.read_csv(io.StringIO(text))
+    assert code == 0 and list(df.columns[:2]) == ["report", "exact"]
+
+
+def test_scorecard_check_fails_on_a_row_outside_tolerance(monkeypatch):
+    bad = pd.DataFrame([{
+        "report": "R9", "table": "X", "item": "deliberately wrong", "published": 1.0,
+        "computed": 2.0, "unit": "", "tolerance": 0.01, "explanation": "", "rel_error": 1.0,
+        "status": "off", "within": False,
+    }])
+    monkeypatch.setattr(sc, "scorecard", lambda report=None, table=None: bad)
+    code, text = run("scorecard", "--check", "--outside")
+    assert code == 1 and "deliberately wrong" in text
+
+
+def test_scorecard_unknown_report(capsys):
+    code, _ = run("scorecard", "--report", "R9")
+    assert code == 2 and "no reproductions" in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------------------- R1 commands
+
+
+def test_system_from_a_deck_matches_sizing():
+    from tbal import sizing
+
+    code, text = run("system", "--case", "r1_bj_46k_nolaro", "--no-cable", "--format", "json")
+    assert code == 0
+    row = json.loads(text)[0]
+    ref = sizing.system("bj", 46000.0, 5000.0, 1500.0, "nolaro", amgal_shortfall=0.05,
+                        solve_cable=False)
+    assert_allclose(row["net_static_lift_lb"], ref.net_static_lift_lb, rtol=1e-12)
+
+
+def test_system_flags_override_the_deck():
+    code, text = run("system", "--case", "r1_bj_46k_nolaro", "--payload-lb", "1400",
+                     "--no-cable", "--format", "json")
+    assert code == 0 and json.loads(text)[0]["payload_lb"] == 1400
+
+
+def test_system_from_flags_only():
+    code, text = run("system", "--shape", "bj", "--volume-ft3", "60000", "--altitude-ft", "10000",
+                     "--payload-lb", "1000", "--tether-kind", "nolaro", "--no-cable")
+    assert code == 0 and "net_static_lift_lb" in text
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--case", "r1_bj_46k_nolaro", "--set", "system.volume_ft3=3 s"], "system.volume_ft3"),
+        (["--case", "r1_bj_46k_nolaro", "--set", "system.colour=red"], "system.colour"),
+        (["--case", "r1_bj_46k_nolaro", "--set", "volume"], "SECTION.FIELD=VALUE"),
+        (["--case", "no_such_case"], "no bundled case"),
+        (["--case", "r4_lacate"], "r4_linked_balloon deck"),
+        (["--shape", "bj"], "missing field system.volume_ft3"),
+    ],
+)
+def test_system_bad_input(argv, message, capsys):
+    code, _ = run("system", *argv)
+    assert code == 2
+    assert message in capsys.readouterr().err
+
+
+def test_weight_table_lists_components():
+    code, text = run("weight", "--case", "r1_bj_46k_nolaro", "--format", "csv")
+    df = pd.read_csv(io.StringIO(text))
+    assert code == 0 and {"symbol", "value", "unit"} <= set(df.columns)
+    assert "WHF" in set(df["symbol"])
+
+
+def test_weight_from_flags_only():
+    from tbal import weights
+
+    code, text = run("weight", "--shape", "bj", "--volume-ft3", "60000", "--payload-lb", "1000",
+                     "--altitude-ft", "10000", "--format", "json")
+    rows = {r["symbol"]: r["value"] for r in json.loads(text)}
+    ref = weights.balloon_weight("bj", 60000.0, 1000.0, 10000.0).to_frame()["value"]
+    assert code == 0
+    assert_allclose(rows["WHF"], ref["WHF"], rtol=1e-12)
+
+
+def test_size_sweep_over_altitudes():
+    code, text = run("size", "--shape", "bj", "--altitude-ft", "5000", "10000",
+                     "--payload-lb", "1000", "--tether-kind", "nolaro", "--format", "json")
+    rows = json.loads(text)
+    assert code == 0 and len(rows) == 2
+    assert rows[0]["minimum_volume_ft3"] < rows[1]["minimum_volume_ft3"]
+
+
+def test_size_needs_its_inputs(capsys):
+    code, _ = run("size", "--shape", "bj")
+    assert code == 2 and "--tether-kind" in capsys.readouterr().err
+
+
+def test_cable_from_flags_matches_solve():
+    from tbal import cable, tethers
+
+    code, text = run("cable", "--breaking-strength-lb", "3813", "--top-altitude-ft", "5000",
+                     "--lift-lb", "1058", "--drag-lb", "352", "--format", "json")
+    assert code == 0
+    items = {r["item"]: r["value"] for r in json.loads(text)}
+    ref = cable.solve(tethers.nolaro(3813.0), 5000.0, 1058.0, 352.0)
+    assert_allclose(float(items["cable length"]), ref.length_ft, rtol=1e-5)
+
+
+def test_cable_profile_section():
+    code, text = run("cable", "--case", "r1_bj_46k_nolaro", "--profile", "--format", "json")
+    data = json.loads(text)
+    assert code == 0 and set(data) == {"cable", "profile"} and len(data["profile"]) > 5
+
+
+def test_cable_needs_loads(capsys):
+    code, _ = run("cable", "--breaking-strength-lb", "3813")
+    assert code == 2 and "--lift-lb" in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------------------- modes
+
+
+def test_modes_r4_plane_frequencies():
+    from tbal import highalt
+
+    code, text = run("modes", "--case", "r4_lacate", "--plane", "1", "--format", "csv")
+    df = pd.read_csv(io.StringIO(text))
+    ref = highalt.lacate().modal_analysis(1)
+    assert code == 0
+    assert_allclose(df["frequency_rad_s"], ref["frequency_rad_s"], rtol=1e-9)
+
+
+def test_modes_r4_with_a_changed_field():
+    code, text = run("modes", "--case", "r4_lacate", "--plane", "1", "--set", "system.m3=20",
+                     "--format", "json")
+    base = json.loads(run("modes", "--case", "r4_lacate", "--plane", "1", "--format", "json")[1])
+    assert code == 0
+    assert json.loads(text)[2]["frequency_rad_s"] != pytest.approx(base[2]["frequency_rad_s"])
+
+
+def test_modes_r3_longitudinal():
+    code, text = run("modes", "--case", "r3_run3", "--motion", "longitudinal", "--format", "json")
+    rows = json.loads(text)
+    assert code == 0 and len(rows) == 8 and all(r["real"] < 0 for r in rows)
+
+
+def test_modes_needs_a_case(capsys):
+    code, _ = run("modes")
+    assert code == 2 and "--case" in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------------------- cases, rerun
+
+
+def test_cases_lists_and_prints_decks():
+    code, text = run("cases", "--format", "csv")
+    df = pd.read_csv(io.StringIO(text))
+    assert code == 0 and "r4_lacate" in set(df["case"])
+    code, text = run("cases", "r4_lacate")
+    assert code == 0 and 'kind = "r4_linked_balloon"' in text
+
+
+def test_rerun_lists_chapters_and_parameters():
+    code, text = run("rerun", "--format", "csv")
+    assert code == 0 and "r1/s1_introduction" in text
+    code, text = run("rerun", "r1/s1_introduction", "--list", "--format", "json")
+    names = [r["name"] for r in json.loads(text)]
+    assert code == 0 and names
+
+
+def test_rerun_unknown_parameter_lists_valid_ones(capsys):
+    code, _ = run("rerun", "r1/s1_introduction", "-p", "no_such_parameter", "1")
+    err = capsys.readouterr().err
+    assert code == 2 and "no_such_parameter" in err and "valid parameters" in err
+
+
+def test_rerun_unknown_chapter(capsys):
+    code, _ = run("rerun", "r9/nothing")
+    assert code == 2 and "chapters:" in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------------------- progress
+
+
+class _Stream(io.StringIO):
+    def __init__(self, tty: bool):
+        super().__init__()
+        self._tty = tty
+
+    def isatty(self) -> bool:
+        return self._tty
+
+
+@pytest.mark.parametrize("tty, ci, shown", [(True, "", True), (True, "true", False),
+                                            (False, "", False)])
+def test_progress_only_for_a_terminal_outside_ci(monkeypatch, tty, ci, shown):
+    monkeypatch.setenv("CI", ci)
+    stream = _Stream(tty)
+    assert progress.enabled(stream) is shown
+    items = list(progress.progress(range(5), desc="sweep", stream=stream))
+    assert items == [0, 1, 2, 3, 4]
+    assert (stream.getvalue() != "") is shown
+
+
+def test_progress_manual_bar_is_silent_when_disabled(monkeypatch):
+    monkeypatch.setenv("CI", "1")
+    stream = _Stream(True)
+    with progress.progress(total=3, stream=stream) as bar:
+        for _ in range(3):
+            bar.update()
+    assert stream.getvalue() == ""
+
+
+def test_progress_closed_stream_is_not_a_terminal():
+    stream = io.StringIO()
+    stream.close()
+    assert progress.enabled(stream) is False
