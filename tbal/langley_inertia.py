@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from .mass import added_mass_coefficients, equivalent_fineness_ratio
 from .validation import check_array, check_positive, check_range
 
 __all__ = [
@@ -38,12 +39,21 @@ __all__ = [
     "axial_apparent_mass",
     "ApparentMass",
     "lateral_apparent_mass",
+    "ASSUMED_FIN_ROOT_LEADING_EDGE_M",
+    "ASSUMED_FIN_TIP_SEMISPAN_M",
     "MassComponents",
     "MassTotals",
     "combine",
 ]
 
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(4)
+
+#: Assumed station of the tail fins' root leading edge, m from the nose.  R2
+#: prints no fin dimensions; 5.5 m puts the root at 72 % of the length, on
+#: the aft cone (Table I station 18, the cone's start, is at 3.25 m).
+ASSUMED_FIN_ROOT_LEADING_EDGE_M: float = 5.5
+#: Assumed fin semispan (axis to tip) at the trailing edge, m (R2 prints none).
+ASSUMED_FIN_TIP_SEMISPAN_M: float = 1.4
 
 
 def _check_hull(stations_m: np.ndarray, radii_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -257,6 +267,9 @@ def shell_properties(
 def lamb_coefficients(fineness_ratio: float | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Lamb's apparent-mass coefficients of a prolate spheroid.
 
+    A thin wrapper of :func:`tbal.mass.added_mass_coefficients` (the one
+    implementation in the package), kept for the R2 namespace.
+
     Parameters
     ----------
     fineness_ratio : float or array_like
@@ -269,15 +282,8 @@ def lamb_coefficients(fineness_ratio: float | np.ndarray) -> tuple[np.ndarray, n
         mass and of the displaced fluid's moment of inertia).
     """
     f = check_array(fineness_ratio, "fineness_ratio", 1.0, lo_open=True)
-    e = np.sqrt(1.0 - 1.0 / f**2)
-    log = np.log((1.0 + e) / (1.0 - e))
-    alpha0 = 2.0 * (1.0 - e**2) / e**3 * (0.5 * log - e)
-    beta0 = 1.0 / e**2 - (1.0 - e**2) / (2.0 * e**3) * log
-    k1 = alpha0 / (2.0 - alpha0)
-    k2 = beta0 / (2.0 - beta0)
-    kp = e**4 * (beta0 - alpha0) / ((2.0 - e**2) * (2.0 * e**2 - (2.0 - e**2) * (beta0 - alpha0)))
-    out = tuple(np.asarray(k) if np.ndim(k) else float(k) for k in (k1, k2, kp))
-    return out  # type: ignore[return-value]
+    k = added_mass_coefficients(f)
+    return k.k1, k.k2, k.k_rot
 
 
 def axial_apparent_mass(
@@ -386,8 +392,9 @@ def lateral_apparent_mass(
     s_tip = float(check_array(fin_tip_semispan_m, "fin_tip_semispan_m", r_le, unit="m"))
     vol = gas_properties(x, r, 1.0, n_segments)
     length = x[-1] - x[0]
-    fineness = length / (2.0 * np.sqrt(3.0 * vol.volume_m3 / (4.0 * np.pi * 0.5 * length)))
-    _, k2, kp = lamb_coefficients(fineness)
+    # the spheroid of the hull's length and volume; the ratio is free of units
+    fineness = equivalent_fineness_ratio(length, vol.volume_m3)
+    _, k2, kp = added_mass_coefficients(fineness)
     m_hull = float(k2) * rho * vol.volume_m3
     i_hull = float(kp) * rho * vol.i_yy_kg_m2
     xq = np.linspace(x_le, x_te, 401)

@@ -227,6 +227,70 @@ def test_pendulum_bad_input(call):
         call()
 
 
+
+# ---------------------------------------------------- chamber-density method
+def test_chamber_density_fit_round_trip_and_standard_errors():
+    # R2 Figs 12-13: synthesized straight line I(rho) -> fit recovers intercept and slope
+    rho = np.array([0.0016, 0.25, 0.5, 0.75, 1.0, 1.26])
+    i = L.chamber_inertia(rho, 1303.0, 612.0, 1.225)
+    fit = L.fit_inertia_vs_density(rho, i, 0.01 * i)
+    assert_allclose([fit.intercept_kg_m2, fit.increment(1.225)[0], fit.at(1.225)[0]],
+                    [1303.0, 612.0, 1915.0], rtol=RT)
+    assert fit.dof == 4 and fit.chi2 < 1e-20
+    # standard errors equal the textbook weighted-fit formulas
+    w = 1.0 / (0.01 * i) ** 2
+    delta = w.sum() * (w * rho**2).sum() - (w * rho).sum() ** 2
+    assert_allclose(fit.slope_se_m5, np.sqrt(w.sum() / delta), rtol=1e-10)
+    assert_allclose(fit.intercept_se_kg_m2, np.sqrt((w * rho**2).sum() / delta), rtol=1e-10)
+    # unweighted fit with residual-scaled errors agrees with numpy.polyfit(cov=True)
+    y = i + np.array([3.0, -5.0, 1.0, 4.0, -2.0, -1.0])
+    f2 = L.fit_inertia_vs_density(rho, y)
+    p, cov = np.polyfit(rho, y, 1, cov=True)
+    assert_allclose([f2.slope_m5, f2.intercept_kg_m2], p, rtol=1e-10)
+    assert_allclose([f2.slope_se_m5, f2.intercept_se_kg_m2], np.sqrt(np.diag(cov)), rtol=1e-8)
+    # several data sets in one call
+    f3 = L.fit_inertia_vs_density(rho, np.column_stack([i, y]))
+    assert_allclose(f3.slope_m5, [fit.slope_m5, f2.slope_m5], rtol=1e-10)
+    assert "I_vac (intercept)" in fit.to_frame().index
+
+
+def test_chamber_density_two_points_need_sigma():
+    # R2: the helium-filled roll test had only 0.012 and 1.26 kg/m^3
+    rho = np.array([0.012, 1.26])
+    i = L.chamber_inertia(rho, 7.31, 1.82, 1.225)
+    fit = L.fit_inertia_vs_density(rho, i, 0.01 * i)
+    assert_allclose([fit.intercept_kg_m2, fit.increment(1.225)[0]], [7.31, 1.82], rtol=RT)
+    with pytest.raises(ValueError):
+        L.fit_inertia_vs_density(rho, i)
+
+
+def test_chamber_density_monte_carlo_matches_standard_error():
+    rho = np.linspace(0.012, 1.29, 6)
+    mc = L.monte_carlo_density_fit(rho, 7.31, 3.3, 1.225, 0.01, 4000, seed=1)
+    se = mc["increment_se"].iloc[0]
+    assert_allclose(mc["increment"].std(), se, rtol=0.05)  # 4000 samples: ~2 % sampling error
+    assert_allclose(mc["increment"].mean(), 3.3, atol=3 * se / np.sqrt(4000) + 1e-12)
+    a = L.monte_carlo_density_fit(rho, 7.31, 3.3, 1.225, n_samples=5, seed=3)
+    b = L.monte_carlo_density_fit(rho, 7.31, 3.3, 1.225, n_samples=5, seed=3)
+    assert_allclose(a.to_numpy(), b.to_numpy(), rtol=0)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: L.fit_inertia_vs_density([0.5, 0.5, 0.5], [1.0, 2.0, 3.0]),
+    lambda: L.fit_inertia_vs_density([0.0, 1.0], [1.0, 2.0, 3.0]),
+    lambda: L.fit_inertia_vs_density([-0.1, 1.0, 1.2], [1.0, 2.0, 3.0]),
+    lambda: L.fit_inertia_vs_density([0.0, 1.0, 1.2], [1.0, np.nan, 3.0]),
+    lambda: L.fit_inertia_vs_density([0.0, 1.0, 1.2], [1.0, 2.0, 3.0], -1.0),
+    lambda: L.chamber_inertia(1.0, 5.0, 1.0, 0.0),
+    lambda: L.monte_carlo_density_fit([0.0, 1.0], 5.0, 1.0, 1.225, relative_scatter=0.9),
+    lambda: L.monte_carlo_density_fit([0.0, 1.0], -5.0, 1.0, 1.225),
+    lambda: L.monte_carlo_density_fit([0.0, 1.0], 5.0, 1.0, 1.225, n_samples=0),
+])
+def test_chamber_density_bad_input(call):
+    with pytest.raises(ValueError):
+        call()
+
+
 # ----------------------------------------------------------------- tow test
 @pytest.fixture(scope="module")
 def tow():
