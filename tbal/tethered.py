@@ -27,7 +27,9 @@ Inertia terms with products of velocities are neglected (as in R3), so
 ``M(q) q̈ = Q(q, q̇, t)`` with :func:`mass_matrix` (slug·ft²) and
 :func:`generalized_forces` (ft·lb per rad); all functions accept a leading
 batch dimension.  :func:`point_positions` gives the nodes, C, G, B, A and the
-dynamic centre in world axes for any q.
+dynamic centre in world axes for any q.  The per-system constants of these
+equations are prepared once and cached on the frozen system, so one q̈ call
+costs tens of microseconds (``benchmarks/bench_r3_modes.py``).
 
 Linear models
 -------------

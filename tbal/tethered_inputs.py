@@ -15,7 +15,7 @@ body vertical (negative = above C).  Internally the body frame is x forward
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from typing import TYPE_CHECKING, Callable
 
 import numpy as np
@@ -26,6 +26,7 @@ from .validation import check_array, check_positive
 from .wind import TabulatedWind
 
 if TYPE_CHECKING:  # pragma: no cover
+    from .tethered_dynamics import CompiledSystem
     from .tethered_linear import Equilibrium, LinearModel
 
 __all__ = [
@@ -320,6 +321,13 @@ class TetheredBalloon:
     def n_coordinates(self) -> int:
         """Number of generalized coordinates of the 3-D model, 2N + 3."""
         return 2 * self.n_links + 3
+
+    @cached_property
+    def _compiled(self) -> "CompiledSystem":
+        """Constants of the equations of motion, prepared once per (frozen) system."""
+        from .tethered_dynamics import compile_system
+
+        return compile_system(self)
 
     def with_(self, **changes) -> "TetheredBalloon":
         """A copy with some fields changed (``dataclasses.replace``).

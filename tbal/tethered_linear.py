@@ -22,7 +22,8 @@ import numpy as np
 import pandas as pd
 from scipy import optimize
 
-from .tethered_dynamics import _Kin, _forces, _mass, coordinate_names, index
+from .tethered_dynamics import (_FastKin, _Kin, _compiled, _fast_forces, _fast_mass, _forces,
+                                coordinate_names, index)
 from .units import DEG
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -120,10 +121,12 @@ def _equilibrium_cached(system: "TetheredBalloon") -> Equilibrium:
     idx = index(n_l)["longitudinal"]
     datum = system.ground_altitude_ft
     n = system.n_coordinates
+    c = _compiled(system)
+    still = np.zeros((1, n))
 
     def resid(x: np.ndarray) -> np.ndarray:
         q = _q_full(system, x)[None]
-        return _forces(system, _Kin(system, q), np.zeros((1, n)), 0.0, None, None, datum)[0, idx]
+        return _fast_forces(c, _FastKin(c, q), still, 0.0, None, None, datum)[0][0, idx]
 
     free_lift = (system.gross_lift_lb - system.balloon_weight_lb - system.payload_weight_lb
                  - system.tether_weight_lb)
@@ -461,13 +464,14 @@ def linearize(system: "TetheredBalloon", q0: np.ndarray | None = None,
     eye[np.arange(m), idx] = _H
     qs = np.concatenate([q0 + eye, q0 - eye, np.tile(q0, (2 * m + 1, 1))])
     qds = np.concatenate([np.zeros((2 * m, n)), eye, -eye, np.zeros((1, n))])
-    loads: dict = {}
-    f = _forces(system, _Kin(system, qs), qds, 0.0, None, None, datum, loads)[:, idx]
+    c = _compiled(system)
+    f, qbar = _fast_forces(c, _FastKin(c, qs), qds, 0.0, None, None, datum)
+    f = f[:, idx]
     gamma = -(f[:m] - f[m:2 * m]).T / (2 * _H)
     beta = -(f[2 * m:3 * m] - f[3 * m:4 * m]).T / (2 * _H)
-    alpha = _mass(system, _Kin(system, q0[None]))[0][np.ix_(idx, idx)]
+    alpha = _fast_mass(c, _FastKin(c, q0[None]))[0][np.ix_(idx, idx)]
     if trim is not None:
-        trim["qbar"] = float(loads["qbar"][-1])
+        trim["qbar"] = float(qbar[-1])
     return alpha, beta, gamma
 
 

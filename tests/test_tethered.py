@@ -7,6 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from tbal import published
+from tbal import tethered_dynamics as td
 from tbal.tethered import (FAIR_SITE_ALTITUDE_FT, TetheredBalloon, coordinate_names,
                            equilibrium, flight_test_system, generalized_accelerations,
                            generalized_forces, index, label_mode, lateral, linearize,
@@ -167,6 +168,69 @@ def test_batched_evaluation_matches_single(run3):
     batch = generalized_accelerations(run3, q, qd)
     single = np.array([generalized_accelerations(run3, a, b) for a, b in zip(q, qd)])
     assert_allclose(batch, single, rtol=1e-12, atol=1e-14)
+
+
+def _gust(t):
+    return np.array([1.5 * np.sin(0.3 * t), 3.0, -0.4 * np.cos(t)])
+
+
+def _pull(t):
+    return np.array([20.0 * t, -15.0, -300.0])
+
+
+def _variant(run, n_links):
+    """The non-default modelling options, so that every branch of the fast path is checked."""
+    return flight_test_system(run, n_links=n_links).with_(
+        tether_drag_points=3, airspeed_point="aero_centre", angle_of_attack_point="dynamic_centre",
+        sideslip_point="confluence", lateral_drag_follows_sideslip=True,
+        roll_side_force_arm="physical", aero_damping_scale=0.85)
+
+
+@pytest.mark.parametrize("run", [3, 5])
+@pytest.mark.parametrize("n_links", [1, 3, 5])
+@pytest.mark.parametrize("variant", [False, True], ids=["r3", "options"])
+def test_compiled_model_matches_reference(run, n_links, variant):
+    """The compiled q̈, Q and M equal the term-by-term evaluation (single states and batches)."""
+    sys_ = _variant(run, n_links) if variant else flight_test_system(run, n_links=n_links)
+    eq = sys_.equilibrium()
+    n = sys_.n_coordinates
+    rng = np.random.default_rng(10 * run + n_links)
+    q = eq.q + rng.normal(0.0, 0.05, (6, n))
+    qd = rng.normal(0.0, 0.05, (6, n))
+    for gust, pull in ((None, None), (_gust, _pull)):
+        ref = td._reference_accelerations(sys_, q, qd, 2.3, gust, pull)
+        scale = np.max(np.abs(ref), axis=1, keepdims=True)
+        assert_allclose(generalized_accelerations(sys_, q, qd, 2.3, gust, pull) / scale,
+                        ref / scale, rtol=0, atol=1e-10)
+        single = np.array([state_derivative(sys_, 2.3, np.concatenate([a, b]), gust, pull)[n:]
+                           for a, b in zip(q, qd)])
+        assert_allclose(single / scale, ref / scale, rtol=0, atol=1e-10)
+        f_ref = td._reference_forces(sys_, q, qd, 2.3, gust, pull, datum_ft=0.0)
+        assert_allclose(generalized_forces(sys_, q, qd, 2.3, gust, pull, datum_ft=0.0), f_ref,
+                        rtol=0, atol=1e-10 * np.max(np.abs(f_ref)))
+    m_ref = td._reference_mass_matrix(sys_, q)
+    assert_allclose(mass_matrix(sys_, q), m_ref, rtol=0, atol=1e-12 * np.max(np.abs(m_ref)))
+
+
+def test_compiled_constants_cached_per_system(run3):
+    assert run3._compiled is run3._compiled
+    other = run3.with_(payload_slug=2.0 * run3.payload_slug)
+    assert other._compiled is not run3._compiled
+    assert other == run3.with_(payload_slug=2.0 * run3.payload_slug)   # the cache is no field
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+def test_non_finite_state_rejected(run3, bad):
+    q = run3.equilibrium().q.copy()
+    q[0] = bad
+    with pytest.raises(ValueError, match="q"):
+        generalized_accelerations(run3, q, np.zeros_like(q))
+    with pytest.raises(ValueError, match="y"):
+        state_derivative(run3, 0.0, np.concatenate([np.zeros_like(q), q]))
+    with pytest.raises(ValueError, match="qdot"):
+        generalized_forces(run3, np.zeros_like(q), q)
+    with pytest.raises(ValueError, match="q"):
+        mass_matrix(run3, np.array(["a"] * q.size))
 
 
 def test_side_gust_pushes_balloon_right(run3):
