@@ -24,6 +24,9 @@ parts:
     chapters:
       - file: book/r3/s2_techniques
       - file: book/r3/s3_test_balloon
+      - file: book/r3/s4_flight_test_procedures
+      - file: book/r3/s5_comparison
+      - file: book/r3/s6_conclusions
   - caption: "R4 — Generalized model of a high-altitude balloon system (LACATE)"
     numbered: true
     chapters:
