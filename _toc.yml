@@ -31,6 +31,8 @@ parts:
     numbered: true
     chapters:
       - file: book/r4/generalized_model
+      - file: book/r4/gust_response
+      - file: book/r4/spin_model
   - caption: "Results"
     chapters:
       - file: book/scorecard
