@@ -50,16 +50,20 @@ from .tethered_dynamics import (coordinate_names, generalized_accelerations,
                                 generalized_forces, index, mass_matrix, point_positions,
                                 state_derivative)
 from .tethered_inputs import (FAIR_SITE_ALTITUDE_FT, FLIGHT_TEST_RUNS, TetheredBalloon,
-                              flight_test_system, pilot_balloon_wind, printout_case,
-                              printout_wind_profile)
-from .tethered_linear import (Equilibrium, LinearModel, equilibrium, label_mode, lateral,
-                              link_convergence, linearize, longitudinal, nearest_mode)
+                              flight_test_system, pilot_balloon_wind, pilot_reading_wind,
+                              printout_case, printout_wind_profile, wind_from_deg,
+                              wind_toward_deg, wind_vector_ne)
+from .tethered_linear import (Equilibrium, LinearModel, confluence_offset_ne, equilibrium,
+                              label_mode, lateral, lateral_lag_deg, link_convergence, linearize,
+                              longitudinal, nearest_mode)
 
 __all__ = [
     "TetheredBalloon", "flight_test_system", "pilot_balloon_wind", "printout_wind_profile",
     "FAIR_SITE_ALTITUDE_FT", "FLIGHT_TEST_RUNS",
+    "pilot_reading_wind", "wind_toward_deg", "wind_from_deg", "wind_vector_ne",
     "coordinate_names", "index", "mass_matrix", "generalized_forces",
     "generalized_accelerations", "state_derivative", "point_positions",
     "Equilibrium", "LinearModel", "equilibrium", "linearize", "longitudinal", "lateral",
     "label_mode", "nearest_mode", "printout_case", "link_convergence",
+    "lateral_lag_deg", "confluence_offset_ne",
 ]

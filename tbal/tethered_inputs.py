@@ -6,6 +6,14 @@ rate derivatives, the tether, the wind profile and the ground altitude.
 :func:`flight_test_system` builds it for R3's five White Sands runs from the
 published tables (``tbal/data/published/r3_table_*.csv``).
 
+Wind directions: pilot-balloon readings (Table VI) give the bearing the wind
+comes *from*, degrees true.  :class:`tbal.wind.TabulatedWind` stores the
+direction the wind blows *toward*.  :func:`pilot_reading_wind` is the one place
+that converts (via :func:`wind_toward_deg`); every :class:`TabulatedWind` made
+here holds "toward" bearings, degrees clockwise from true north (x axis north,
+y axis east), and :func:`wind_vector_ne` turns them into (north, east) wind
+components.  :func:`wind_from_deg` converts back for display.
+
 Body points are given as R3's printout gives them: ``(aft, below)`` in ft from
 the bridle confluence point C, "aft" along the hull axis and "below" along the
 body vertical (negative = above C).  Internally the body frame is x forward
@@ -34,6 +42,10 @@ __all__ = [
     "flight_test_system",
     "printout_wind_profile",
     "pilot_balloon_wind",
+    "pilot_reading_wind",
+    "wind_toward_deg",
+    "wind_from_deg",
+    "wind_vector_ne",
     "FAIR_SITE_ALTITUDE_FT",
     "FLIGHT_TEST_RUNS",
     "printout_case",
@@ -75,6 +87,89 @@ def printout_wind_profile() -> TabulatedWind:
     return TabulatedWind(tuple(h), tuple(prof["value"]))
 
 
+def wind_toward_deg(from_deg: "np.ndarray | list[float] | float") -> np.ndarray:
+    """Bearing the wind blows toward, from the bearing it comes from.
+
+    Parameters
+    ----------
+    from_deg : float or array_like
+        Meteorological wind direction (where the wind comes from), degrees
+        true, one value per altitude in profile order.
+
+    Returns
+    -------
+    ndarray
+        Direction the wind blows toward, degrees clockwise from true north,
+        unwrapped along the profile (no 360° jumps, so linear interpolation
+        between altitudes turns the short way); the first value in [0, 360).
+    """
+    d = np.atleast_1d(check_array(from_deg, "from_deg")).astype(float)
+    toward = np.mod(d + 180.0, 360.0)
+    return np.degrees(np.unwrap(np.radians(toward)))
+
+
+def wind_from_deg(toward_deg: "np.ndarray | list[float] | float") -> np.ndarray:
+    """Meteorological direction (coming from) of a "toward" bearing.
+
+    Parameters
+    ----------
+    toward_deg : float or array_like
+        Direction the wind blows toward, degrees clockwise from true north.
+
+    Returns
+    -------
+    ndarray
+        Direction the wind comes from, degrees true in [0, 360).
+    """
+    d = np.atleast_1d(check_array(toward_deg, "toward_deg")).astype(float)
+    return np.mod(d + 180.0, 360.0)
+
+
+def wind_vector_ne(wind: TabulatedWind, altitude_ft: "np.ndarray | float") -> np.ndarray:
+    """Horizontal wind vector (north, east) of a profile with "toward" directions.
+
+    Parameters
+    ----------
+    wind : TabulatedWind
+        Profile whose ``direction_rad`` is the bearing the wind blows toward,
+        clockwise from true north (as :func:`pilot_reading_wind` builds it).
+    altitude_ft : float or array_like
+        Altitude within the profile, ft MSL.
+
+    Returns
+    -------
+    ndarray
+        Shape ``(..., 2)``: wind velocity toward the north and toward the
+        east, ft/s.
+    """
+    speed = np.asarray(wind(altitude_ft), float)
+    a = np.asarray(wind.direction_rad(altitude_ft), float)
+    return np.stack([speed * np.cos(a), speed * np.sin(a)], axis=-1)
+
+
+def pilot_reading_wind(altitudes_ft: "np.ndarray | list[float]", speeds_fps: "np.ndarray | list[float]",
+                       from_deg: "np.ndarray | list[float]") -> TabulatedWind:
+    """A wind profile from pilot-balloon readings (direction the wind comes from).
+
+    Parameters
+    ----------
+    altitudes_ft : array_like
+        Increasing altitudes, ft MSL.
+    speeds_fps : array_like
+        Wind speed at each altitude, ft/s.
+    from_deg : array_like
+        Direction the wind comes from at each altitude, degrees true.
+
+    Returns
+    -------
+    TabulatedWind
+        The profile with ``directions_deg`` converted to the bearing the wind
+        blows toward (:func:`wind_toward_deg`), as ``TabulatedWind`` defines it.
+    """
+    return TabulatedWind(tuple(float(h) for h in altitudes_ft), tuple(float(v) for v in speeds_fps),
+                         tuple(float(d) for d in wind_toward_deg(from_deg)))
+
+
 def pilot_balloon_wind(run: int, *, speed_at_ft: float | None = None,
                        speed_fps: float | None = None,
                        ground_altitude_ft: float = FAIR_SITE_ALTITUDE_FT) -> TabulatedWind:
@@ -94,8 +189,10 @@ def pilot_balloon_wind(run: int, *, speed_at_ft: float | None = None,
     Returns
     -------
     TabulatedWind
-        Altitudes ft MSL, speeds ft/s, directions degrees true (blowing from);
-        extended 2,000 ft above the top reading at the top speed.
+        Altitudes ft MSL, speeds ft/s, directions as the bearing the wind
+        blows *toward* (degrees clockwise from true north, converted from
+        the log's "coming from" by :func:`pilot_reading_wind`); extended
+        2,000 ft above the top reading at the top speed and direction.
 
     Raises
     ------
@@ -116,7 +213,7 @@ def pilot_balloon_wind(run: int, *, speed_at_ft: float | None = None,
         ref = float(np.interp(speed_at_ft, h, v))
         v = v * (float(check_positive(speed_fps, "speed_fps", "ft/s")) / ref)
     h = np.append(h, h[-1] + 2000.0) + ground_altitude_ft
-    return TabulatedWind(tuple(h), tuple(np.append(v, v[-1])), tuple(np.append(d, d[-1])))
+    return pilot_reading_wind(h, np.append(v, v[-1]), np.append(d, d[-1]))
 
 
 @dataclass(frozen=True)
@@ -177,6 +274,9 @@ class TetheredBalloon:
         midpoint, as R3's link model; 3 integrates the distributed drag).
     wind : TabulatedWind
         Wind speed (ft/s) against altitude (ft MSL); it blows along +X.
+        Its directions, if any, are bearings the wind blows *toward*
+        (:func:`pilot_reading_wind`); the planar model uses them only to
+        place the X axis on the map (:func:`tbal.tethered_linear.confluence_offset_ne`).
     ground_altitude_ft : float
         Anchor altitude, ft MSL.
     n_links : int

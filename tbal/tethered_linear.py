@@ -30,7 +30,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from .tethered_inputs import TetheredBalloon
 
 __all__ = ["Equilibrium", "LinearModel", "equilibrium", "linearize", "longitudinal", "lateral",
-           "label_mode", "nearest_mode", "link_convergence"]
+           "label_mode", "nearest_mode", "link_convergence", "lateral_lag_deg",
+           "confluence_offset_ne"]
 
 _H = 1e-5  # central-difference step, rad and rad/s
 
@@ -194,6 +195,86 @@ def _link_mask(names: tuple[str, ...]) -> tuple[np.ndarray, bool]:
             any(n.startswith("sigma") for n in names))
 
 
+def _lateral_lead_deg(shape: np.ndarray, names: tuple[str, ...], scales: np.ndarray) -> float:
+    """Phase (deg, (−180, 180]) by which C's lateral displacement leads the yaw.
+
+    C's lateral displacement is Σ l_r σ_r (``scales`` of the link angles); the
+    phase is that of its ratio to ψ in the eigenvector of the root with
+    positive imaginary part, motion ∝ e^{st}.
+    """
+    link, _ = _link_mask(tuple(names))
+    y_c = np.sum(np.asarray(scales)[link] * np.asarray(shape)[link])
+    return float(np.angle(y_c / shape[list(names).index("psi")], deg=True))
+
+
+def lateral_lag_deg(model: "LinearModel", natural_frequency: float | None = None) -> float:
+    """Phase by which the lateral displacement of C lags the balloon yaw in a lateral mode.
+
+    The one definition the book quotes: for the oscillatory root with positive
+    imaginary part (motion ∝ e^{st}, Im s > 0) nearest ``natural_frequency``,
+    the phase of ψ minus the phase of C's lateral displacement Σ l_r σ_r.
+    Positive: the displacement peaks after the yaw.  (R3's printed phases
+    belong to the eigenvector of the conjugate root, Im s < 0, whose phases
+    have the opposite sign; read literally they say "leads".)
+
+    Parameters
+    ----------
+    model : LinearModel
+        A lateral model.
+    natural_frequency : float, optional
+        |s| of the wanted mode, rad/s; default the lowest-frequency
+        oscillatory mode.
+
+    Returns
+    -------
+    float
+        Lag, degrees in (−180, 180].
+
+    Raises
+    ------
+    ValueError
+        For a longitudinal model or one without an oscillatory mode.
+    """
+    if model.kind != "lateral":
+        raise ValueError(f"model must be lateral, got kind={model.kind!r}")
+    m = model.modes()
+    osc = m[m["imag"] > 0]
+    if osc.empty:
+        raise ValueError("the lateral model has no oscillatory mode")
+    wn = float(osc["natural_frequency"].min()) if natural_frequency is None else float(natural_frequency)
+    row = nearest_mode(m, wn, False, 1)
+    shape = np.array([row[f"{c}_magnitude"] * np.exp(1j * np.radians(row[f"{c}_phase_deg"]))
+                      for c in model.coordinates])
+    return -_lateral_lead_deg(shape, model.coordinates, model.scales)
+
+
+def confluence_offset_ne(system: "TetheredBalloon") -> tuple[float, float]:
+    """Position of the confluence point C on the map, relative to the anchor.
+
+    The N-link model is planar: the tether leans downwind along the wind at
+    C's altitude.  The wind profile's ``direction_rad`` is the bearing the
+    wind blows *toward*, clockwise from true north (as
+    :func:`tbal.tethered_inputs.pilot_reading_wind` stores pilot-balloon
+    readings); a profile without directions blows toward north.
+
+    Parameters
+    ----------
+    system : TetheredBalloon
+        The system.
+
+    Returns
+    -------
+    tuple of float
+        (north, east) offset of C from the anchor, ft.
+    """
+    eq = equilibrium(system)
+    h = system.ground_altitude_ft + float(eq.node_altitude_ft[-1])
+    lo, hi = system.wind.range_ft
+    a = float(system.wind.direction_rad(min(max(h, lo), hi)))
+    reach = float(eq.node_downwind_ft[-1])
+    return reach * float(np.cos(a)), reach * float(np.sin(a))
+
+
 def label_mode(shape: np.ndarray, names: tuple[str, ...], scales: np.ndarray,
                is_real: bool) -> str:
     """A physical label for one mode from its shape.
@@ -248,6 +329,7 @@ def label_mode(shape: np.ndarray, names: tuple[str, ...], scales: np.ndarray,
         return f"{prefix}{tether}"
     lead = float(np.angle(np.sum(tl * np.abs(tl)) / shape[~link][ib], deg=True))
     if lateral and changes == 0 and dom == "yaw":
+        lead = _lateral_lead_deg(shape, tuple(names), scales)
         if abs(lead) < 30:
             return f"{prefix}coupled yaw–lateral, in phase"
         if abs(lead) > 150:

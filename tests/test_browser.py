@@ -255,7 +255,12 @@ def test_search_finds_tether(server, driver):
 
 
 def _landing(server: str) -> str:
-    return server + ("index.html" if (HTML / "index.html").is_file() else PAGES[0])
+    """The landing page: the target of index.html's redirect (no race with the refresh)."""
+    index = HTML / "index.html"
+    if not index.is_file():
+        return server + PAGES[0]
+    match = re.search(r'http-equiv="Refresh" content="0; url=([^"]+)"', index.read_text())
+    return server + (match.group(1) if match else "index.html")
 
 
 def test_screenshots(server, driver):

@@ -14,6 +14,8 @@ from tbal.tethered import (FAIR_SITE_ALTITUDE_FT, TetheredBalloon, coordinate_na
                            longitudinal, mass_matrix, nearest_mode, pilot_balloon_wind,
                            point_positions, printout_case, printout_wind_profile,
                            state_derivative)
+from tbal.tethered import (confluence_offset_ne, lateral_lag_deg, pilot_reading_wind,
+                           wind_from_deg, wind_toward_deg, wind_vector_ne)
 from tbal.tethered_dynamics import _Kin
 from tbal.units import DEG, G0_FPS2
 from tbal.wind import TabulatedWind
@@ -82,6 +84,49 @@ def test_bad_run_and_pilot_data():
         pilot_balloon_wind(5, speed_fps=10.0)
     with pytest.raises(ValueError, match="table"):
         printout_case("X")
+
+
+# R3 Table VI logs where the wind comes from; TabulatedWind stores where it blows toward.
+@pytest.mark.parametrize("from_deg, toward_deg", [
+    ((315.0,), (135.0,)),                       # from the north-west → toward the south-east
+    ((120.0, 130.0), (300.0, 310.0)),           # R3 Table VI run 2, 0 and 300 ft
+    ((190.0, 180.0, 175.0), (10.0, 0.0, -5.0)),  # R3 Table VI run 4: unwrapped through north
+])
+def test_wind_toward_from_round_trip(from_deg, toward_deg):
+    assert_allclose(wind_toward_deg(from_deg), toward_deg, atol=1e-12)
+    assert_allclose(wind_from_deg(wind_toward_deg(from_deg)), from_deg, atol=1e-12)
+
+
+def test_pilot_balloon_wind_stores_toward_direction():
+    w = pilot_balloon_wind(2)
+    table = published.table("R3", "VI")
+    first = table[(table["row"] == "run 2 pilot 0 ft") & (table["column"] == "wind_direction")]["value"]
+    assert_allclose(wind_from_deg(w.directions_deg[0]), first.to_numpy(float), atol=1e-12)
+    assert_allclose(w.direction_rad(FAIR_SITE_ALTITUDE_FT) / DEG, float(first.iloc[0]) - 180.0 + 360.0, atol=1e-9)
+
+
+def test_northwest_wind_pushes_balloon_south_east(run3):
+    w = pilot_reading_wind((0.0, 10000.0), (17.0, 17.0), (315.0, 315.0))
+    north_v, east_v = wind_vector_ne(w, 5000.0)
+    assert north_v < 0 < east_v
+    assert_allclose(np.hypot(north_v, east_v), 17.0, rtol=1e-12)
+    north, east = confluence_offset_ne(run3.with_(wind=w))
+    reach = run3.with_(wind=w).equilibrium().node_downwind_ft[-1]
+    assert reach > 0
+    assert north < 0 < east
+    assert_allclose((north, east), (-reach / np.sqrt(2), reach / np.sqrt(2)), rtol=1e-12)
+
+
+def test_lateral_lag_of_first_mode():
+    # R3 Table VIII: printed sigma phases ≈ +82.5° belong to the conjugate eigenvector,
+    # so the displacement lags the yaw by about 83° for the root with Im s > 0.
+    lat = printout_case("VIII").lateral()
+    lag = lateral_lag_deg(lat)
+    assert_allclose(lag, 82.5, atol=1.5)
+    first = nearest_mode(lat.modes(), 0.072, False)
+    assert f"lagging yaw by {lag:.0f}°" in first["label"]
+    with pytest.raises(ValueError, match="lateral"):
+        lateral_lag_deg(printout_case("IX").longitudinal())
 
 
 def test_bad_state_shapes(run3):

@@ -236,9 +236,10 @@ def nonlinear_threshold(program_wind: bool = True, duration_s: float = 237.0) ->
         return sim.nonlinear_damping_threshold(case, 0.05, 1.0, xtol=NONLINEAR_XTOL)
 
 
-@register("R3", "IV")
+@register("R3", "sec_IV")
 def section_iv() -> list[Comparison]:
-    """R3 §IV: the tether was payed out until its tension was halved before each release.
+    """R3 §IV (table id ``sec_IV``, distinct from Table IV): the tether was payed
+    out until its tension was halved before each release.
 
     Returns
     -------
@@ -249,9 +250,9 @@ def section_iv() -> list[Comparison]:
         rows.append(
             Comparison(
                 "R3",
-                "IV",
+                "sec_IV",
                 f"run {run} tension before release / after release",
-                0.5,
+                _c("release", "tension_fraction"),
                 ft.release_tension_ratio(run),
                 "",
                 0.30,
@@ -296,8 +297,9 @@ def section_v() -> list[Comparison]:
           "are taken (see the stability chapters)"),
         C("R3", "comparison", "run 3 lateral frequency: measured vs predicted at the real wind",
           _c("run 3 lateral", "measured_frequency"), float(lat_real.damped_frequency), "rad/s", 0.30,
-          "at the 17 ft/s wind the balloon really flew in, the first lateral mode is damped to ζ ≈ 0.55 "
-          "and its damped frequency falls; R3's 0.069 rad/s is for the 6 ft/s its lateral program used"),
+          f"at the {system(3).equilibrium().wind_fps:.0f} ft/s wind the balloon really flew in, the first "
+          f"lateral mode is damped to ζ = {lat_real.damping_ratio:.2f} and its damped frequency falls; "
+          "R3's 0.069 rad/s is for the 6 ft/s its lateral program used"),
         C("R3", "comparison", "log decrement for ζ = 0.264",
           _c("run 3 lateral", "predicted_log_decrement"), ft.log_decrement(zeta), "", 0.005),
         C("R3", "comparison", "amplitude ratio for ζ = 0.264",
