@@ -227,3 +227,87 @@ def test_reproductions_hold(fn):
     assert not bad, bad
     # rows worse than "close" carry an explanation
     assert all(c.explanation for c in rows if c.rel_error > 0.02)
+
+
+# ---- diagnostics: what Table VII / R3 Table II imply -------------------------------------
+
+
+def test_plate_added_mass_bound_is_the_disk():
+    # circular disk (8/3) rho a^3 with A = pi a^2: 8 / (3 pi^1.5); a fin on a wall is half
+    # of the disk of twice its area
+    disk = 8.0 / (3.0 * np.pi**1.5)
+    assert_allclose(r1_mass.plate_added_mass_bound(0), disk, rtol=1e-6)
+    assert_allclose(r1_mass.plate_added_mass_bound(1), 0.5 * 2**1.5 * disk, rtol=1e-6)
+    with pytest.raises(ValueError, match="walls"):
+        r1_mass.plate_added_mass_bound(2)
+
+
+def test_tail_diagnostic_recovers_model_tails():
+    # round trip: backing the model's own Table VII columns out recovers its fin positions
+    # and the strip coefficient (pi/4)/sqrt(AR) per unit A^1.5 of its fins
+    d = r1_mass.table_vii_tail_diagnostic()
+    comp = r1_mass.table_vii_computed()
+    for row in d.index:
+        shp = r1_mass.table_vii_cases().loc[row, "shape"]
+        body = mass.body_from_shape(shp, comp.loc[row, "volume_ft3"], r1_mass.table_vii_layout(shp))
+        hor = [f for f in body.fins if f.normal == "z"][0]
+        ver = [f for f in body.fins if f.normal == "y"][0]
+        assert_allclose(d.loc[row, "tail_vert_x_model"], float(hor.x_ft), rtol=1e-9)
+        assert_allclose(d.loc[row, "tail_lat_x_model"], float(np.asarray(ver.x_ft)), rtol=1e-9)
+        assert_allclose(d.loc[row, "tail_lat_z_model"], float(np.asarray(ver.z_ft)), rtol=1e-9, atol=1e-12)
+    single = [r for r in d.index if not r.startswith("Vee")]
+    assert_allclose(d.loc[single, "coef_vert_model"], np.pi / 4 / np.sqrt(0.23 / 0.41), rtol=1e-9)
+    assert_allclose(d.loc[single, "coef_lat_model"], np.pi / 4 / np.sqrt(0.23 / 0.41), rtol=1e-9)
+
+
+def test_table_vii_tails_exceed_potential_flow():
+    # R1 Table VII: every single-hull tail carries more added mass than any flat plate on the hull
+    d = r1_mass.table_vii_tail_diagnostic()
+    assert (d["coef_lat_r1"] > 2.0 * d["bound_lat"]).all()
+    single = ~d.index.str.startswith("Vee")
+    assert (d.loc[single, "coef_vert_r1"] > 1.5 * d.loc[single, "bound_vert"]).all()
+    # the strip rule reaches them only at small aspect ratios (R1 Table VII, all rows)
+    assert (d.loc[single, "strip_ar_lat"] < 0.3).all()
+
+
+def test_table_vii_dynamic_centres_are_mass_weighted():
+    # R1 Fig. 34 relation on Table VII's printed columns (0.4 ft: the GAC 75,000 ft³ yaw row)
+    res = r1_mass.table_vii_dynamic_centre_residual().to_numpy()
+    res = res[np.isfinite(res)]
+    assert np.abs(res).max() < 0.4
+    assert np.median(np.abs(res)) < 0.01
+
+
+def test_vee_implied_angle_is_included_angle():
+    # R1 Table VII Vee added_long: each hull at the 35° included angle
+    assert_allclose(r1_mass.vee_implied_hull_angle_deg().to_numpy(), 35.0, atol=0.3)
+
+
+def test_r3_density_diagnostic_relations():
+    d = r1_mass.r3_density_diagnostic()["density"]
+    assert_allclose(d["implied by longitudinal add. mass, no allowance"],
+                    1.5 * d["implied by longitudinal add. mass, +50 %"], rtol=1e-12)
+    assert d["implied by physical mass (no payload)"] > d["sea-level standard pressure, 50 °F"]
+    g = r1_mass.r3_inertia_gap_radius()
+    assert 0.0 < g["pitch_ft"] < 2 * g["half_length_ft"]
+
+
+def test_inertia_roll_follows_table_vii_tail_masses():
+    # R1 moment-of-inertia table, additional roll: the hull adds none, so Table VII's tail
+    # added masses at the model's arms reproduce it within 3 % (the model's own: 26 % low)
+    chk = r1_mass.inertia_roll_check()
+    assert_allclose(chk["with_r1_tail_masses"], chk["published"], rtol=0.03)
+    assert (chk["model"] < chk["with_r1_tail_masses"]).all()
+
+
+def test_inertia_pitch_yaw_with_table_vii_tails():
+    # R1 moment-of-inertia table vs Table VII: with Table VII's tail masses and centres the
+    # yaw - pitch difference (tails only, the hull terms being equal) is R1's within 1 %,
+    # and both rows imply the same hull rotational coefficient
+    chk = r1_mass.inertia_pitch_yaw_check()
+    assert_allclose(chk["yaw_with_r1_tails"] - chk["pitch_with_r1_tails"],
+                    chk["yaw_published"] - chk["pitch_published"], rtol=0.01)
+    assert_allclose(chk["k_rot_r1"].iloc[0], chk["k_rot_r1"].iloc[1], rtol=0.01)
+    assert (chk["k_rot_r1"] < chk["k_rot_model"]).all()
+    k = mass.added_mass_coefficients(chk["fineness_for_k_rot_r1"].to_numpy()).k_rot
+    assert_allclose(k, chk["k_rot_r1"], rtol=1e-8)
