@@ -63,6 +63,15 @@ def _kind(tether_kind: str) -> str:
     return tether_kind
 
 
+def _design_inputs(altitude_ft: float, payload_lb: float, amgal_shortfall: float) -> tuple[float, float, float]:
+    """Checked design altitude (ft), payload (lb) and allowed Amgal shortfall."""
+    return (
+        check_range(altitude_ft, "altitude_ft", 0.0, 60_000.0, "ft"),
+        check_range(payload_lb, "payload_lb", 0.0, np.inf, "lb"),
+        check_range(amgal_shortfall, "amgal_shortfall", 0.0, 0.1),
+    )
+
+
 def safety_factor(tether_kind: str) -> float:
     """Tether factor of safety on the survival tension (R1 §I: NOLARO 2.0, Amgal 1.5).
 
@@ -276,9 +285,7 @@ def system(
     vol = check_range(volume_ft3, "volume_ft3", 0.0, np.inf, "ft³")
     if vol <= 0.0:
         raise ValueError(f"volume_ft3 must be > 0 ft³, got {vol!r}")
-    h = check_range(altitude_ft, "altitude_ft", 0.0, 60_000.0, "ft")
-    pay = check_range(payload_lb, "payload_lb", 0.0, np.inf, "lb")
-    short = check_range(amgal_shortfall, "amgal_shortfall", 0.0, 0.1)
+    h, pay, short = _design_inputs(altitude_ft, payload_lb, amgal_shortfall)
     kw = {} if operating_time_hr is None else {"operating_time_hr": operating_time_hr}
     wb = balloon_weight(s, vol, pay, h, **kw)
     g = s.geometry(vol, h)
@@ -535,9 +542,7 @@ def static_solution(
     StaticSolution
     """
     kind = _kind(tether_kind)
-    h = check_range(altitude_ft, "altitude_ft", 0.0, 60_000.0, "ft")
-    pay = check_range(payload_lb, "payload_lb", 0.0, np.inf, "lb")
-    short = check_range(amgal_shortfall, "amgal_shortfall", 0.0, 0.1)
+    h, pay, short = _design_inputs(altitude_ft, payload_lb, amgal_shortfall)
     v = (np.linspace(20_000.0, 800_000.0, 400) if volumes_ft3 is None
          else np.atleast_1d(check_array(volumes_ft3, "volumes_ft3", 0.0, np.inf, lo_open=True,
                                         unit="ft³")))
@@ -597,13 +602,11 @@ def minimum_static_volume(
         wire rope at 20,000 ft).
     """
     kind = _kind(tether_kind)
-    h = check_range(altitude_ft, "altitude_ft", 0.0, 60_000.0, "ft")
-    pay = check_range(payload_lb, "payload_lb", 0.0, np.inf, "lb")
+    h, pay, short = _design_inputs(altitude_ft, payload_lb, amgal_shortfall)
     ex = check_range(excess_buoyancy, "excess_buoyancy", 0.0, 0.499)
     lo, hi = (float(x) for x in volume_range_ft3)
     if not 0.0 < lo < hi:
         raise ValueError(f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
-    short = check_range(amgal_shortfall, "amgal_shortfall", 0.0, 0.1)
     fixed_wt = None
     if tether_strength_lb is not None:
         t = tethers.amgal(tether_strength_lb) if kind == "amgal" else tethers.nolaro(tether_strength_lb)
@@ -678,9 +681,7 @@ def amgal_size_ranges(
         strength_limit_ft3, usable``; sizes that no volume in the range can
         use have ``usable`` False and NaN limits where none exists.
     """
-    h = check_range(altitude_ft, "altitude_ft", 0.0, 60_000.0, "ft")
-    pay = check_range(payload_lb, "payload_lb", 0.0, np.inf, "lb")
-    short = check_range(amgal_shortfall, "amgal_shortfall", 0.0, 0.1)
+    h, pay, short = _design_inputs(altitude_ft, payload_lb, amgal_shortfall)
     lo, hi = volume_range_ft3
     grid = np.geomspace(lo, hi, 1500)
     c = _curves(shape, grid, h, pay, "amgal", short)
