@@ -1,0 +1,10 @@
+"""What only the book and chapter reruns use.
+
+* :mod:`tbal.booktools.tables` — the chapters' shared table helpers (side-by-side
+  published/computed tables, gap summaries, scorecard views);
+* :mod:`tbal.booktools.rerun` — rerunning a chapter with new parameters (papermill);
+* :mod:`tbal.booktools.progress` — progress bars only when interactive;
+* :mod:`tbal.booktools.sphinxext` — the small Sphinx extension of the book build.
+"""
+
+__all__: list[str] = []
