@@ -25,7 +25,7 @@ TBAL_HASH := _build/.tbal-hash
 # Agg for the unit tests itself).
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book test unit notebooks browser bench clean venv static cache-check
+.PHONY: book test unit notebooks browser bench clean venv static cache-check execute
 
 venv: $(STAMP)
 
@@ -62,14 +62,26 @@ cache-check:
 	    rm -rf $(CACHE); echo "$$new" > $(TBAL_HASH); \
 	fi
 
-book: $(STAMP) static cache-check
+# The chapters run on both cores into the book's execution cache (jupyter-cache's parallel
+# executor, the engine behind myst-nb's cache mode; only notebooks whose code changed run
+# again), so the build itself only renders.  A chapter that fails here is executed once more
+# by the build, which then stops with its error.
+NOTEBOOKS := $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | LC_ALL=C sort)
+
+execute: $(STAMP) cache-check
+	@yes | JUPYTERCACHE=$(CACHE) $(BIN)/jcache notebook add $(NOTEBOOKS) >/dev/null
+	env -u MPLBACKEND JUPYTERCACHE=$(CACHE) $(BIN)/jcache project execute \
+	    --executor local-parallel --timeout 600 --verbosity WARNING
+
+book: $(STAMP) static execute
 	env -u MPLBACKEND $(BIN)/jupyter-book build . -W -n --keep-going
 
+# both cores: pytest-xdist spreads the tests (and, with --dist loadfile, whole notebooks)
 unit: $(STAMP)
-	$(BIN)/python -m pytest tests/ -m "not browser"
+	$(BIN)/python -m pytest tests/ -m "not browser" -n 2
 
 notebooks: $(STAMP)
-	$(BIN)/python -m pytest --nbval-lax --nbval-current-env -p no:cacheprovider book/
+	$(BIN)/python -m pytest --nbval-lax --nbval-current-env -p no:cacheprovider -n 2 --dist loadfile book/
 
 # the browser test fails (rather than skips) here if the build or chromium is missing
 browser: $(STAMP)

@@ -38,10 +38,10 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  # tbal.bookext: drops the duplicate inline scripts Sphinx 7.4 writes for
+  # tbal.booktools.sphinxext: drops the duplicate inline scripts Sphinx 7.4 writes for
   # sphinx-thebe (a JavaScript SyntaxError in every page otherwise)
   extra_extensions:
-    - tbal.bookext
+    - tbal.booktools.sphinxext
   config:
     # the theme's colour mode when the reader has chosen none (else the theme
     # logs "invalid theme mode" to the console)

@@ -1,10 +1,13 @@
 """Whole-book build: clean (every chapter executed), cached, and incremental.
 
-The book is built exactly as ``make book`` does (``jupyter-book build . -W -n
---keep-going``) but into a temporary folder with its own execution cache, so
-the benchmark neither uses nor disturbs ``_build/``:
+The book is built exactly as ``make book`` does (the chapters executed on both
+cores into the execution cache by jupyter-cache's parallel executor, then
+``jupyter-book build . -W -n --keep-going``) but into a temporary folder with
+its own execution cache, so the benchmark neither uses nor disturbs ``_build/``:
 
 * ``bench_book_clean`` — empty cache: every notebook is executed;
+* ``bench_book_clean_serial`` — empty cache, the build executing the chapters
+  one after the other (what ``make book`` did before the parallel step);
 * ``bench_book_cached`` — notebooks come from the execution cache, every page
   is parsed and written again (what ``make book`` costs after a change to
   the prose only);
@@ -25,7 +28,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 SLOW = True
 REPEAT = 1
-BASELINES = {"bench_book_cached": "bench_book_clean", "bench_book_incremental": "bench_book_clean"}
+BASELINES = {"bench_book_clean_serial": "bench_book_clean", "bench_book_cached": "bench_book_clean",
+             "bench_book_incremental": "bench_book_clean"}
 
 _TMP: Path | None = None
 
@@ -46,6 +50,19 @@ def teardown_module() -> None:
         shutil.rmtree(_TMP, ignore_errors=True)
 
 
+def _execute() -> None:
+    """Run every chapter into the private execution cache on both cores, as ``make execute``."""
+    assert _TMP is not None
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    env["JUPYTERCACHE"] = str(_TMP / ".jupyter_cache")
+    jcache = str(Path(sys.executable).with_name("jcache"))
+    notebooks = sorted(str(p) for p in (ROOT / "book").rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
+    subprocess.run([jcache, "notebook", "add", *notebooks], input="y\n", env=env, cwd=ROOT,
+                   capture_output=True, text=True, check=True)
+    subprocess.run([jcache, "project", "execute", "--executor", "local-parallel", "--timeout", "600"],
+                   env=env, cwd=ROOT, capture_output=True, text=True, check=True)
+
+
 def _build() -> None:
     assert _TMP is not None
     toc = Path(os.environ.get("TBAL_BENCH_TOC", ROOT / "_toc.yml"))
@@ -62,7 +79,16 @@ def _build() -> None:
 
 
 def bench_book_clean() -> None:
-    """Build from nothing: every chapter executed."""
+    """Build from nothing: every chapter executed (both cores), then rendered."""
+    assert _TMP is not None
+    shutil.rmtree(_TMP / "_build", ignore_errors=True)
+    shutil.rmtree(_TMP / ".jupyter_cache", ignore_errors=True)
+    _execute()
+    _build()
+
+
+def bench_book_clean_serial() -> None:
+    """Build from nothing, the build executing each chapter in turn."""
     assert _TMP is not None
     shutil.rmtree(_TMP / "_build", ignore_errors=True)
     shutil.rmtree(_TMP / ".jupyter_cache", ignore_errors=True)

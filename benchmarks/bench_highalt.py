@@ -1,4 +1,4 @@
-"""Timings of tbal.highalt: modal analysis and a gust response.
+"""Timings of the tbal.highalt package: modal analysis and a gust response.
 
 Run with ``python benchmarks/bench_highalt.py``.  Each line prints the best of
 several repeats, and the ratio to an alternative way of computing the same thing:
@@ -22,7 +22,7 @@ import control
 import numpy as np
 import scipy.linalg
 
-from tbal import highalt
+from tbal.highalt import lacate
 
 
 def best_of(fn, repeat: int = 7, number: int = 5) -> float:
@@ -37,7 +37,7 @@ def best_of(fn, repeat: int = 7, number: int = 5) -> float:
 
 
 def main() -> None:
-    s = highalt.lacate()
+    s = lacate()
     M, _, K, _ = s.matrices(1)
 
     t_modes = best_of(lambda: s.modal_analysis(1))

@@ -1,5 +1,8 @@
 """Benchmarks for tbal.langley: Monte Carlo of the yaw tests, vectorized against a loop.
 
+The Monte Carlo is :func:`tbal.langley.pendulum_montecarlo.monte_carlo_yaw`; the loop solves
+:func:`tbal.langley.yaw_pendulum.yaw_properties` one sample at a time.
+
 Run directly (``python benchmarks/bench_langley.py``) for timings and the ratio, or
 with pytest-benchmark (``pytest benchmarks/bench_langley.py``).
 """
@@ -11,25 +14,26 @@ from dataclasses import replace
 
 import numpy as np
 
-from tbal import langley as L
+from tbal.langley import pendulum_montecarlo as mc
+from tbal.langley import yaw_pendulum as yaw
 
-TRUTH = L.YawTruth()
-SETUP = L.YawSetup(frame_length_m=6.24)
+TRUTH = yaw.YawTruth()
+SETUP = yaw.YawSetup(frame_length_m=6.24)
 N = 20_000
 
 
 def vectorized(n: int = N) -> None:
     """One vectorized Monte Carlo call over ``n`` samples."""
-    L.monte_carlo_yaw(TRUTH, SETUP, n_samples=n, seed=0)
+    mc.monte_carlo_yaw(TRUTH, SETUP, n_samples=n, seed=0)
 
 
 def loop(n: int = N) -> None:
     """The same samples solved one at a time."""
-    cp, bf = L.synthesize_yaw_tests(TRUTH, SETUP)
+    cp, bf = yaw.synthesize_yaw_tests(TRUTH, SETUP)
     rng = np.random.default_rng(0)
     for _ in range(n):
         e = 1.0 + 0.01 * rng.standard_normal(6)
-        L.yaw_properties(
+        yaw.yaw_properties(
             replace(cp, period_s=cp.period_s * e[0], period_vacuum_s=cp.period_vacuum_s * e[1]),
             replace(bf, omega_rad_s=bf.omega_rad_s * e[2], node_line_m=bf.node_line_m * e[3],
                     t1_n=bf.t1_n * e[4], t2_n=bf.t2_n * e[5]),

@@ -9,7 +9,7 @@
 * ``bench_accelerations`` — one evaluation of the nonlinear q̈ of run 3 near its
   equilibrium (what a time-domain integration calls thousands of times), compared with
   ``bench_accelerations_reference``, the same q̈ evaluated term by term
-  (:func:`tbal.tethered_dynamics._reference_accelerations`);
+  (``reference_accelerations`` of ``tests/oracles/tethered_reference.py``);
 * ``bench_accelerations_batch`` — q̈ for 18 states at once (a finite-difference Jacobian
   of an implicit integrator), against ``bench_accelerations_batch_reference``;
 * ``bench_simulation_300s`` — 300 s of run 3 with ``scipy.integrate.solve_ivp`` (RK45,
@@ -28,8 +28,14 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from tbal import tethered_dynamics, tethered_linear
+import sys
+from pathlib import Path
+
 from tbal.tethered import flight_test_system, printout_case, state_derivative
+from tbal.tethered.equilibrium import clear_equilibrium_cache
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from oracles import tethered_reference  # noqa: E402  (the term-by-term test oracle)
 
 BASELINES = {"bench_lateral_roots": "bench_lateral_modes",
              "bench_lateral_modes_cold": "bench_lateral_modes",
@@ -66,7 +72,7 @@ def _rhs(t: float, y: np.ndarray) -> np.ndarray:
 
 
 def _rhs_reference(t: float, y: np.ndarray) -> np.ndarray:
-    return np.concatenate([y[_N:], tethered_dynamics._reference_accelerations(
+    return np.concatenate([y[_N:], tethered_reference.reference_accelerations(
         _RUN3, y[:_N], y[_N:], t, _gust)])
 
 
@@ -82,7 +88,7 @@ def bench_lateral_roots() -> None:
 
 def bench_lateral_modes_cold() -> None:
     """Equilibrium solved again, then the lateral model and its modes."""
-    tethered_linear._equilibrium_cached.cache_clear()
+    clear_equilibrium_cache()
     _CASE.lateral().modes()
 
 
@@ -98,7 +104,7 @@ def bench_accelerations() -> None:
 
 def bench_accelerations_reference() -> None:
     """The same q̈, evaluated term by term."""
-    tethered_dynamics._reference_accelerations(_RUN3, _Q, _QD)
+    tethered_reference.reference_accelerations(_RUN3, _Q, _QD)
 
 
 def bench_accelerations_batch() -> None:
@@ -108,7 +114,7 @@ def bench_accelerations_batch() -> None:
 
 def bench_accelerations_batch_reference() -> None:
     """The same 18 states, term by term."""
-    tethered_dynamics._reference_accelerations(_RUN3, _QB, _QDB)
+    tethered_reference.reference_accelerations(_RUN3, _QB, _QDB)
 
 
 def bench_simulation_300s() -> None:

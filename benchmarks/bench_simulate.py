@@ -6,8 +6,8 @@ Run with ``.venv/bin/python -m pytest benchmarks/bench_simulate.py``.
 import numpy as np
 import pytest
 
-from tbal import simulate as sim
 from tbal.tethered import flight_test_system
+from tbal.tethered import simulation as sim
 
 TARGET_S = 2.0
 

@@ -21,7 +21,7 @@ import lazy_loader
 __version__ = "0.1.0"
 
 #: old module names that now live elsewhere, kept working.
-_ALIASES: dict[str, str] = {}  # transitional
+_ALIASES = {"simulate": "tethered.simulation"}
 
 _stub_getattr, __dir__, _stub_all = lazy_loader.attach_stub(__name__, __file__)
 __all__ = sorted([*_stub_all, *_ALIASES])

@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike
 
-from . import atmosphere, published, wind
+from . import atmosphere, r1_inputs, wind
 from .shapes import get as get_shape
 from .units import KNOT_FPS
 from .validation import check_array, scalar_or_array
@@ -106,14 +106,11 @@ def dynamic_pressure(altitude_ft: ArrayLike, wind_knots: ArrayLike) -> float | n
 
 @lru_cache(maxsize=None)
 def _trim_table(source: str) -> pd.DataFrame:
-    t = published.table("R1", "VI")
     rows = []
-    for cond in CONDITIONS:
-        sel = t[t["column"] == f"alpha_{cond}_{source}"]
-        for r in sel.itertuples():
-            h = float(r.row)
-            ias = float(atmosphere.indicated_airspeed(design_wind_knots(h, cond), h))
-            rows.append((h, cond, ias, float(r.value)))
+    for r in r1_inputs.trim_angles(source).itertuples():
+        h, cond = float(r.altitude_ft), str(r.condition)
+        ias = float(atmosphere.indicated_airspeed(design_wind_knots(h, cond), h))
+        rows.append((h, cond, ias, float(r.alpha_deg)))
     df = pd.DataFrame(rows, columns=["altitude_ft", "condition", "ias_knots", "alpha_deg"])
     return df.sort_values("ias_knots", ignore_index=True)
 
@@ -181,10 +178,9 @@ def coefficient_points() -> pd.DataFrame:
         Columns ``system, shape, altitude_ft, volume_ft3, condition, alpha_deg,
         q_lb_ft2, lift_lb, drag_lb, cl, cd``.
     """
-    t = published.wide("R1", "XII")
     rows = []
-    for system, r in t.iterrows():
-        shape = "gac1649_thin" if system.startswith("gac1649") else system.split("_")[0]
+    for _, r in r1_inputs.table_xii_loads().iterrows():
+        system, shape = str(r["system"]), str(r["shape"])
         h = float(r["altitude_ft"])
         vol = float(r["hull_volume_ft3"])
         for cond in CONDITIONS:

@@ -16,11 +16,12 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
-from dataclasses import asdict, dataclass
-from typing import Callable, Iterable
+from dataclasses import asdict
 
-import numpy as np
 import pandas as pd
+
+from . import comparison
+from .comparison import Comparison, register
 
 __all__ = [
     "STATUS_LIMITS",
@@ -42,87 +43,11 @@ STATUS_LIMITS: tuple[tuple[str, float], ...] = (
 )
 
 
-@dataclass(frozen=True)
-class Comparison:
-    """One published number next to the value ``tbal`` computes for it.
-
-    Parameters
-    ----------
-    report : str
-        Report id (``"R1"`` .. ``"R4"``).
-    table : str
-        Table (or text passage) id.
-    item : str
-        What is compared, e.g. ``"5000 ft density"``.
-    published : float
-        The report's value (corrected where listed in the errata).
-    computed : float
-        ``tbal``'s value for the same case.
-    unit : str
-        Unit of both values.
-    tolerance : float
-        Largest acceptable relative error (absolute where ``published`` is 0).
-    explanation : str
-        Why the row differs, where it does by more than "close".
-    """
-
-    report: str
-    table: str
-    item: str
-    published: float
-    computed: float
-    unit: str
-    tolerance: float
-    explanation: str = ""
-
-    @property
-    def rel_error(self) -> float:
-        """Relative error |computed − published| / |published| (absolute if published is 0)."""
-        diff = abs(float(self.computed) - float(self.published))
-        if not np.isfinite(diff):
-            return float("inf")
-        scale = abs(float(self.published))
-        return diff / scale if scale > 0 else diff
-
-
-_Reproduction = Callable[[], Iterable[Comparison]]
-_REGISTRY: dict[str, tuple[str, str, _Reproduction]] = {}
-_LOADED = False
-
-
-def register(report: str, table: str) -> Callable[[_Reproduction], _Reproduction]:
-    """Decorator registering a reproduction for one (report, table).
-
-    Parameters
-    ----------
-    report : str
-        Report id.
-    table : str
-        Table id.
-
-    Returns
-    -------
-    callable
-        The decorator; the function it decorates takes no arguments and returns
-        an iterable of :class:`Comparison`.
-    """
-
-    def deco(fn: _Reproduction) -> _Reproduction:
-        _REGISTRY[f"{fn.__module__}.{fn.__qualname__}"] = (report, table, fn)
-        return fn
-
-    return deco
-
-
 def _load_reproductions() -> None:
-    global _LOADED
-    if _LOADED:
-        return
     from . import reproductions
 
     for mod in pkgutil.iter_modules(reproductions.__path__):
         importlib.import_module(f"{reproductions.__name__}.{mod.name}")
-    _LOADED = True
 
 
 def registered() -> pd.DataFrame:
@@ -135,7 +60,7 @@ def registered() -> pd.DataFrame:
     """
     _load_reproductions()
     return pd.DataFrame(
-        [(r, t, key) for key, (r, t, _) in sorted(_REGISTRY.items())],
+        [(r, t, key) for key, (r, t, _) in sorted(comparison.REGISTRY.items())],
         columns=["report", "table", "reproduction"],
     )
 
@@ -162,7 +87,7 @@ def status_of(rel_error: float) -> str:
 def _rows(report: str | None, table: str | None) -> list[Comparison]:
     _load_reproductions()
     rows: list[Comparison] = []
-    for r, t, fn in _REGISTRY.values():
+    for r, t, fn in comparison.REGISTRY.values():
         if (report is None or r == report) and (table is None or t == table):
             for row in fn():
                 if not isinstance(row, Comparison):

@@ -4,9 +4,9 @@ Geometrically similar balloons scale their lengths with ∀^(1/3) and their
 areas with ∀^(2/3).  R1 Table XV gives the proportionality constants of the
 four shapes studied (Vee-Balloon, BJ barrage balloon, GAC No. 1649 with thin
 and with thick fins) and Table XVI the constants of the weight analysis; both
-tables are read from ``tbal/data/published/r1_table_xv.csv`` and
-``r1_table_xvi.csv`` (corrections, such as the Vee tail-thickness constant,
-are listed there with their evidence).
+tables are read by :func:`tbal.r1_inputs.shape_constants` from
+``tbal/data/published/r1_table_xv.csv`` and ``r1_table_xvi.csv`` (corrections,
+such as the Vee tail-thickness constant, are listed there with their evidence).
 
 The ballonet equation (R1 eq. 17) is missing from the report's text.  The
 ballonet here holds the air that replaces the helium contraction between the
@@ -32,20 +32,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import atmosphere, published
+from . import atmosphere, r1_inputs
 from .validation import check_array, check_positive, scalar_or_array
 
 __all__ = ["BalloonShape", "Geometry", "SHAPES", "PRESSURIZATION", "get", "names"]
 
 #: valid values of :attr:`BalloonShape.pressurization`.
 PRESSURIZATION: tuple[str, ...] = ("blower", "ram", "none")
-
-_TITLES = {
-    "vee": "Vee-Balloon",
-    "bj": "BJ",
-    "gac1649_thin": "No. 1649 with Thin Fins",
-    "gac1649_thick": "No. 1649 with Thick Fins",
-}
 
 
 @dataclass(frozen=True)
@@ -343,53 +336,7 @@ class Geometry:
 
 
 def _build() -> dict[str, BalloonShape]:
-    xv = published.wide("R1", "XV")
-    xvi = published.wide("R1", "XVI")
-    out = {}
-    for key, title in _TITLES.items():
-        a = xv[key]
-        b = xvi[key]
-        out[key] = BalloonShape(
-            name=key,
-            title=title,
-            k1=float(a["K1"]),
-            fineness_ratio=float(a["f"]),
-            k3=float(a["K3"]),
-            k4=float(a["K4"]),
-            k5=float(a["K5"]),
-            k_l=float(a["K_L"]),
-            k_h=float(a["K_h"]),
-            k_v=float(a["K_v"]),
-            k_t=float(a["K_t"]),
-            n_ht=int(a["n_ht"]),
-            n_vt=int(a["n_vt"]),
-            k_int=float(a["K_int"]),
-            k_le=float(a["K_le"]),
-            k_temp=float(a["K_temp"]),
-            # R1 Table II footnote: hull included angle of intersection 35°
-            included_angle_deg=35.0 if key == "vee" else 0.0,
-            fs=float(b["FS"]),
-            k_s=float(b["K_s"]),
-            w_th_ratio=float(b["w_th_ratio"]),
-            w_tv_ratio=float(b["w_tv_ratio"]),
-            w_p_ratio=float(b["w_p_ratio"]),
-            w_b=float(b["w_b"]),
-            k_bat=float(b["K_bat"]),
-            k_me=float(b["K_me"]),
-            k_tb=float(b["K_tb"]),
-            k_sus=float(b["K_sus"]),
-            k_hl=float(b["K_hl"]),
-            k_a=float(b["K_a"]),
-            k_mf=float(b["K_mf"]),
-            k_av=float(b["K_av"]),
-            # R1 eqs 25a (single hulls) and 25b (Vee)
-            k_bm=0.185 if key == "vee" else 0.123,
-            # R1 §II.2a: no powered blower system for the BJ
-            pressurization="ram" if key == "bj" else "blower",
-            # R1 §VI: only the Vee's empennage is helium-inflated
-            helium_in_tails=key == "vee",
-        )
-    return out
+    return {key: BalloonShape(**r1_inputs.shape_constants(key)) for key in r1_inputs.SHAPE_TITLES}
 
 
 #: the four shapes of R1, keyed by name.

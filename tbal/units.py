@@ -1,11 +1,21 @@
-"""Named unit-conversion constants.
+"""Unit conversions: named constants and the unit-expression parser.
 
 This is the only place in :mod:`tbal` where conversion factors live.  Every
 constant converts *from* the unit in its name *to* SI, e.g. ``FT_M`` metres
 per foot, so ``length_m = length_ft * FT_M``.
+
+The parser reads unit expressions as written in the reports and in input
+decks (``"slug·ft²"``, ``"lb·ft·s/rad"``, ``"kg/m3"``, ``"knots"``):
+:func:`unit_factor` gives an expression's factor to SI and its dimension,
+:func:`convert` converts a value between two units of the same kind, and
+:func:`parse_quantity` reads a bare number or a ``"<number> <unit>"`` string.
 """
 
 from __future__ import annotations
+
+import math
+import re
+from typing import Any
 
 __all__ = [
     "FT_M",
@@ -20,6 +30,9 @@ __all__ = [
     "SLUG_FT3_KG_M3",
     "DEG",
     "kelvin_to_rankine",
+    "unit_factor",
+    "convert",
+    "parse_quantity",
 ]
 
 #: metres per international foot (exact).
@@ -60,3 +73,196 @@ def kelvin_to_rankine(temperature_k: float) -> float:
         Absolute temperature, °R.
     """
     return temperature_k * 1.8
+
+
+# ----------------------------------------------------------------------------- unit parser
+
+# symbol -> (factor to SI, dimension exponents (mass, length, time, temperature, amount))
+_M, _L, _T, _K, _N = (1, 0, 0, 0, 0), (0, 1, 0, 0, 0), (0, 0, 1, 0, 0), (0, 0, 0, 1, 0), (0, 0, 0, 0, 1)
+_NONE = (0, 0, 0, 0, 0)
+_FORCE = (1, 1, -2, 0, 0)
+_PRESSURE = (1, -1, -2, 0, 0)
+_SPEED = (0, 1, -1, 0, 0)
+_SYMBOLS: dict[str, tuple[float, tuple[int, ...]]] = {
+    "m": (1.0, _L), "cm": (0.01, _L), "mm": (1e-3, _L), "km": (1e3, _L),
+    "ft": (FT_M, _L), "in": (FT_M * IN_FT, _L),
+    "kg": (1.0, _M), "g": (1e-3, _M), "slug": (SLUG_KG, _M),
+    "s": (1.0, _T), "min": (60.0, _T), "h": (3600.0, _T), "hr": (3600.0, _T),
+    "n": (1.0, _FORCE), "lb": (LB_N, _FORCE), "lbf": (LB_N, _FORCE),
+    "pa": (1.0, _PRESSURE), "kpa": (1e3, _PRESSURE), "mbar": (100.0, _PRESSURE),
+    "psf": (PSF_PA, _PRESSURE),
+    "knot": (KNOT_MS, _SPEED), "knots": (KNOT_MS, _SPEED), "kt": (KNOT_MS, _SPEED),
+    "fps": (FT_M, _SPEED),
+    "rad": (1.0, _NONE), "deg": (DEG, _NONE), "%": (0.01, _NONE),
+    "k": (1.0, _K), "mol": (1.0, _N), "kmol": (1e3, _N),
+}
+_TOKEN = re.compile(r"\s*(?:(?P<sym>[a-z%]+)(?P<exp>-?\d+)?|(?P<one>1)|(?P<op>[*/()]))")
+
+
+def _normalize(unit: str) -> str:
+    text = unit.strip().lower()
+    for a, b in (("²", "2"), ("³", "3"), ("⁻¹", "-1"), ("·", "*"), ("×", "*"), ("**", ""),
+                 ("^", ""), ("°", "deg"), ("per", "/")):
+        text = text.replace(a, b)
+    text = re.sub(r"(?<=[a-z%])\s*\.\s*(?=[a-z(])", "*", text)   # lb.ft -> lb*ft
+    text = re.sub(r"(?<=[a-z%\d)])\s+(?=[a-z(])", "*", text)     # "lb ft" -> lb*ft
+    text = re.sub(r"(?<=[a-z%)])-(?=[a-z(])", "*", text)          # lb-ft -> lb*ft
+    return text
+
+
+def unit_factor(unit: str) -> tuple[float, tuple[int, ...]]:
+    """Factor to SI and dimension of a unit expression.
+
+    Parameters
+    ----------
+    unit : str
+        E.g. ``"ft"``, ``"slug·ft²"``, ``"lb·ft·s/rad"``, ``"slug/(ft·s)"``,
+        ``"kg/m3"``, ``"knots"``; ``""`` is dimensionless.  Exponents may be
+        written ``ft3``, ``ft^3`` or ``ft³``; products with ``·``, ``*``, ``.``,
+        ``-`` or a space.
+
+    Returns
+    -------
+    tuple
+        ``(factor, dimension)``: a value in ``unit`` times ``factor`` is in SI;
+        ``dimension`` is the exponent of (mass, length, time, temperature, amount).
+
+    Raises
+    ------
+    ValueError
+        If the expression cannot be read or uses an unknown symbol.
+    """
+    text = _normalize(unit)
+    if text in ("", "1", "-"):
+        return 1.0, _NONE
+    pos = 0
+    tokens: list[tuple[str, str]] = []
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if not m or m.end() == pos:
+            raise ValueError(f"cannot read unit {unit!r} at {text[pos:]!r}")
+        pos = m.end()
+        if m.group("sym"):
+            tokens.append(("sym", m.group("sym") + ":" + (m.group("exp") or "1")))
+        elif m.group("one"):
+            tokens.append(("one", "1"))
+        elif m.group("op"):
+            tokens.append(("op", m.group("op")))
+
+    def expr(i: int) -> tuple[float, list[int], int]:
+        factor, dim, i = term(i)
+        while i < len(tokens) and tokens[i][1] in ("*", "/"):
+            op = tokens[i][1]
+            f2, d2, i = term(i + 1)
+            sign = 1 if op == "*" else -1
+            factor *= f2 ** sign
+            dim = [a + sign * b for a, b in zip(dim, d2)]
+        return factor, dim, i
+
+    def term(i: int) -> tuple[float, list[int], int]:
+        if i >= len(tokens):
+            raise ValueError(f"cannot read unit {unit!r}: it ends early")
+        kind, value = tokens[i]
+        if kind == "one":
+            return 1.0, list(_NONE), i + 1
+        if kind == "op" and value == "(":
+            f, d, j = expr(i + 1)
+            if j >= len(tokens) or tokens[j][1] != ")":
+                raise ValueError(f"cannot read unit {unit!r}: unbalanced parentheses")
+            return f, d, j + 1
+        if kind == "sym":
+            sym, exp = value.split(":")
+            if sym not in _SYMBOLS:
+                raise ValueError(
+                    f"unknown unit {sym!r} in {unit!r}; known: {', '.join(sorted(_SYMBOLS))}"
+                )
+            f, d = _SYMBOLS[sym]
+            e = int(exp)
+            return f ** e, [e * x for x in d], i + 1
+        raise ValueError(f"cannot read unit {unit!r} at {value!r}")
+
+    factor, dim, i = expr(0)
+    if i != len(tokens):
+        raise ValueError(f"cannot read unit {unit!r}")
+    return factor, tuple(dim)
+
+
+def convert(value: float, from_unit: str, to_unit: str) -> float:
+    """Convert a value between two units of the same kind.
+
+    Parameters
+    ----------
+    value : float
+        The value, in ``from_unit``.
+    from_unit, to_unit : str
+        Unit expressions (see :func:`unit_factor`).
+
+    Returns
+    -------
+    float
+        The value in ``to_unit``.
+
+    Raises
+    ------
+    ValueError
+        If the units are of different kinds (e.g. a time for a length).
+    """
+    f1, d1 = unit_factor(from_unit)
+    f2, d2 = unit_factor(to_unit)
+    if d1 != d2:
+        raise ValueError(f"{from_unit!r} is not a unit of the same kind as {to_unit!r}")
+    return float(value) * f1 / f2
+
+
+_NUMBER = re.compile(r"^\s*([-+]?(?:\d+(?:_\d+)*\.?\d*(?:_\d+)*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+
+
+def parse_quantity(value: Any, unit: str, name: str = "value") -> float:
+    """Read a number in ``unit``, or a ``"<number> <unit>"`` string in any compatible unit.
+
+    Parameters
+    ----------
+    value : float, int or str
+        A bare number (taken to be in ``unit``) or a string such as ``"21.7 m"``.
+    unit : str
+        The unit the result is expressed in.
+    name : str
+        Name used in error messages.
+
+    Returns
+    -------
+    float
+        The value in ``unit``.
+
+    Raises
+    ------
+    ValueError
+        If the value is not a number, its unit cannot be read, or its unit is
+        of another kind than ``unit``.
+    """
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be a number in {unit or 'no unit'}, got {value!r}")
+    if isinstance(value, (int, float)):
+        out = float(value)
+    elif isinstance(value, str):
+        m = _NUMBER.match(value)
+        if not m:
+            raise ValueError(
+                f"{name} must be a number or '<number> <unit>' in {unit or 'no unit'}, got {value!r}"
+            )
+        number, given = float(m.group(1).replace("_", "")), m.group(2)
+        if not given:
+            out = number
+        else:
+            try:
+                out = convert(number, given, unit)
+            except ValueError as exc:
+                raise ValueError(
+                    f"{name}: wrong unit {given!r}; expected {unit or 'a pure number'} "
+                    f"or a unit of the same kind ({exc})"
+                ) from None
+    else:
+        raise ValueError(f"{name} must be a number in {unit or 'no unit'}, got {value!r}")
+    if not math.isfinite(out):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return out

@@ -22,6 +22,7 @@ __all__ = [
     "operational_wind_fps",
     "survival_wind_fps",
     "TabulatedWind",
+    "LinearTurn",
 ]
 
 #: survival wind / operational wind (R1 §I).
@@ -217,3 +218,46 @@ class TabulatedWind:
         return TabulatedWind(
             self.altitudes_ft, tuple(f * v for v in self.speeds_fps), self.directions_deg
         )
+
+
+@dataclass(frozen=True)
+class LinearTurn:
+    """A wind direction that turns linearly with height, zero at a reference altitude.
+
+    ``α(h) = turn_rad (h / top_altitude_ft − 1)``: the direction the wind blows
+    toward is along x at ``top_altitude_ft`` and has turned by ``−turn_rad`` at
+    sea level.  Callable, so it can be passed as ``wind_direction_rad`` to
+    :func:`tbal.cable.solve`.
+
+    Parameters
+    ----------
+    turn_rad : float
+        Turn between sea level and the reference altitude, rad.
+    top_altitude_ft : float
+        Reference altitude (where the direction is 0), ft (> 0).
+    """
+
+    turn_rad: float
+    top_altitude_ft: float
+
+    def __post_init__(self) -> None:
+        check_array(self.turn_rad, "turn_rad", -2 * np.pi, 2 * np.pi, unit="rad")
+        check_array(self.top_altitude_ft, "top_altitude_ft", 0.0, _MAX_ALT_FT, lo_open=True,
+                    unit="ft")
+
+    def __call__(self, altitude_ft: ArrayLike) -> float | np.ndarray:
+        """Direction at an altitude.
+
+        Parameters
+        ----------
+        altitude_ft : float or array_like
+            Altitude, ft.
+
+        Returns
+        -------
+        float or ndarray
+            Direction the wind blows toward, rad from the x axis.
+        """
+        h = np.asarray(altitude_ft, dtype=float)
+        return self.turn_rad * (h / self.top_altitude_ft - 1.0)
+

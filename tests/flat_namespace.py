@@ -14,14 +14,22 @@ from pathlib import Path
 
 #: public modules and subpackages, in the order their names are re-exported flat.
 FLAT = (
-    "units", "atmosphere", "wind", "tethers", "cable", "shapes", "weights", "aero", "sizing",
-    "mass", "derivatives", "langley", "tethered", "tethered.simulation", "flighttest", "highalt",
+    "units", "atmosphere", "wind", "tethers", "cable", "cable_environment", "cable_results",
+    "cable_difference", "cable_catenary", "cable_links", "shapes", "weights", "aero", "sizing",
+    "sizing_rules", "balloon_systems", "mass", "added_mass", "hull", "body", "mass_steps",
+    "derivatives", "tail_derivatives", "langley", "tethered", "tethered.simulation", "oscillation",
+    "sinusoid_fit", "flighttest",
+    "highalt",
 )
 #: public modules reachable as ``tbal.NAME`` (besides the subpackages in FLAT).
 MODULES = (
-    "aero", "atmosphere", "cable", "cases", "derivatives", "flighttest", "highalt", "langley",
-    "mass", "published", "scorecard", "shapes", "sizing", "tethered", "tethers", "units",
-    "validation", "weights", "wind",
+    "added_mass", "aero", "atmosphere", "balloon_systems", "body", "booktools", "cable",
+    "cable_catenary", "cable_difference", "cable_environment", "cable_links", "cable_results",
+    "cases", "cli", "comparison", "deck_schemas", "derivatives", "diagnostics", "explanations",
+    "flighttest", "highalt", "hull", "langley", "mass", "mass_steps", "oscillation", "published",
+    "r1_inputs", "sinusoid_fit",
+    "reproductions", "scorecard", "shapes", "sizing", "sizing_rules", "tail_derivatives",
+    "tethered", "tethers", "units", "validation", "weights", "wind",
 )
 #: old module names kept as aliases of their new home.
 ALIASES = {"simulate": "tethered.simulation"}

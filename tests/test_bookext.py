@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from sphinx.builders.html._assets import _JavaScript
 
-from tbal import bookext
+from tbal.booktools import sphinxext
 
 
 def test_duplicate_inline_script_is_dropped():
@@ -14,7 +14,7 @@ def test_duplicate_inline_script_is_dropped():
                _JavaScript("_static/sphinx-thebe.js", **{"async": "async"}),
                _JavaScript("", body=body), _JavaScript("_static/doctools.js", priority=200)]
     context = {"script_files": scripts}
-    bookext.dedupe_scripts(None, "page", "page.html", context, None)
+    sphinxext.dedupe_scripts(None, "page", "page.html", context, None)
     kept = context["script_files"]
     assert [s.attributes.get("body") for s in kept].count(body) == 1
     assert len(kept) == 3 and kept[0] is scripts[0]
@@ -24,13 +24,13 @@ def test_duplicate_inline_script_is_dropped():
 def test_distinct_scripts_are_kept():
     scripts = [_JavaScript(None, body="var a = 1"), _JavaScript(None, body="var b = 2")]
     context = {"script_files": scripts}
-    bookext.dedupe_scripts(None, "page", "page.html", context, None)
+    sphinxext.dedupe_scripts(None, "page", "page.html", context, None)
     assert context["script_files"] == scripts
 
 
 def test_page_without_scripts():
     context: dict = {}
-    bookext.dedupe_scripts(None, "page", "page.html", context, None)
+    sphinxext.dedupe_scripts(None, "page", "page.html", context, None)
     assert context == {}
 
 
@@ -41,6 +41,6 @@ def test_setup_registers_the_handler():
         def connect(self, event, fn, priority=500):
             calls.append((event, fn, priority))
 
-    meta = bookext.setup(App())
-    assert calls == [("html-page-context", bookext.dedupe_scripts, 900)]
+    meta = sphinxext.setup(App())
+    assert calls == [("html-page-context", sphinxext.dedupe_scripts, 900)]
     assert meta["parallel_read_safe"] and meta["parallel_write_safe"]

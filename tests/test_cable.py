@@ -309,3 +309,76 @@ def test_link_damping_bad(arg):
 def test_catenary_bad():
     with pytest.raises(ValueError, match="horizontal_lb"):
         cable.catenary(NOLARO_3813, 1000.0, 0.0, [0.0, 10.0])
+
+
+# --------------------------------------------------------------------------- split modules
+def test_split_modules_reexported():
+    # every name of tbal.cable.__all__ is the object of the module that now defines it
+    from tbal import cable_catenary, cable_environment, cable_links, cable_results
+
+    for mod in (cable_environment, cable_links, cable_results, cable_catenary):
+        for name in mod.__all__:
+            if name in cable.__all__:
+                assert getattr(cable, name) is getattr(mod, name)
+    assert set(cable.__all__) <= set(vars(cable))
+
+
+@pytest.mark.parametrize("theta_deg", [0.0, 20.0, 60.0])
+def test_link_damping_numerical_matches_closed_form(theta_deg):
+    # R1 §V.2: central differences of M reproduce 0.366 ρVts³cos³θ and 0.55 ρVts²cos²θ;
+    # M is quadratic in θ̇ and u, so the central difference is exact up to rounding
+    from tbal.cable_links import link_damping_numerical
+
+    rho, v, d, s = 0.00205, 50.0, 0.0208, 500.0
+    th = math.radians(theta_deg)
+    assert_allclose(link_damping_numerical(rho, v, d, s, th),
+                    cable.link_damping(rho, v, d, s, th), rtol=1e-6)
+
+
+def test_link_damping_numerical_rejects_bad_step():
+    from tbal.cable_links import link_damping_numerical
+
+    with pytest.raises(ValueError, match="step"):
+        link_damping_numerical(0.002, 50.0, 0.02, 500.0, 0.3, step=0.0)
+
+
+def test_weight_only_tension_rule():
+    # R1 Table XIV BJ 60,000 ft³: T_top = 2,287 lb, w = 0.056 lb/ft: 2,007 lb at 5,000 ft below
+    from tbal.cable_catenary import weight_only_tension
+
+    assert_allclose(weight_only_tension(2287.0, 0.056, 5000.0), 2007.0, rtol=1e-12)
+    assert_allclose(weight_only_tension(2287.0, 0.056, [0.0, 10000.0]), [2287.0, 1727.0],
+                    rtol=1e-12)
+    with pytest.raises(ValueError, match="drop_ft"):
+        weight_only_tension(2287.0, 0.056, -1.0)
+
+
+def test_weight_only_tension_holds_for_the_solver(table_xiii):
+    # normal drag only: the computed tension at the ground is T_top − w h (to the step error)
+    from tbal.cable_catenary import weight_only_tension
+
+    t = table_xiii
+    rule = weight_only_tension(t.top_tension_lb, NOLARO_3813.weight_lb_per_ft,
+                               t.top_altitude_ft - t.ground_altitude_ft)
+    assert_allclose(t.bottom_tension_lb, rule, rtol=5e-3)
+
+
+def test_difference_kernel_scalar_and_array_backends_agree():
+    # the one-cable (float) and many-cable (array) backends of the R1 App. I §5 kernel
+    from tbal.cable_difference import ArrayOps, ScalarOps, difference_steps
+
+    def env_scalar(h):
+        return 30.0, 1.0, 0.0, 0.002
+
+    def env_array(h):
+        return np.full_like(h, 30.0), 1.0, 0.0, np.full_like(h, 0.002)
+
+    args = (math.pi, 2.8, 1100.0, 200.0, 0.032, 0.55 * 0.02, 5000.0, 0.0, 100)
+    hs, i_s, f_s, hz_s, act_s = difference_steps(ScalarOps, *args, env_scalar)
+    arr = [np.array([a]) if isinstance(a, float) else a for a in args]
+    ha, i_a, f_a, hz_a, act_a = difference_steps(ArrayOps, *arr, env_array)
+    assert len(hs) == len(ha)
+    assert_allclose(np.array(hs, dtype=float), np.array([[v[0] for v in row] for row in ha]),
+                    rtol=1e-13, atol=1e-9)
+    assert int(i_s) == int(i_a[0]) and bool(hz_s) == bool(hz_a[0]) and not act_s
+    assert_allclose(f_s, f_a[0], rtol=1e-12)

@@ -7,9 +7,9 @@ import tomllib
 import pytest
 from numpy.testing import assert_allclose
 
-from tbal import cases, published, units
+from tbal import cases, deck_schemas, published, units
 
-# ----------------------------------------------------------------------------- units
+# ----------------------------------------------------------------------------- units (tbal.units)
 
 
 @pytest.mark.parametrize(
@@ -36,7 +36,7 @@ from tbal import cases, published, units
     ],
 )
 def test_parse_quantity_converts(value, unit, expected):
-    assert_allclose(cases.parse_quantity(value, unit, "x"), expected, rtol=1e-12)
+    assert_allclose(units.parse_quantity(value, unit, "x"), expected, rtol=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -55,19 +55,36 @@ def test_parse_quantity_converts(value, unit, expected):
 )
 def test_parse_quantity_rejects(value, unit, message):
     with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(")", r"\)")):
-        cases.parse_quantity(value, unit, "system.x")
+        units.parse_quantity(value, unit, "system.x")
 
 
 def test_convert_round_trip():
-    assert_allclose(cases.convert(cases.convert(7.0, "m/s", "knots"), "knots", "m/s"), 7.0)
+    assert_allclose(units.convert(units.convert(7.0, "m/s", "knots"), "knots", "m/s"), 7.0)
     with pytest.raises(ValueError, match="same kind"):
-        cases.convert(1.0, "m", "kg")
+        units.convert(1.0, "m", "kg")
 
 
 def test_unit_factor_dimensionless_forms():
     for text in ("", "1", "-", "rad"):
-        assert cases.unit_factor(text) == (1.0, (0, 0, 0, 0, 0))
-    assert cases.unit_factor("1/s")[1] == (0, 0, -1, 0, 0)
+        assert units.unit_factor(text) == (1.0, (0, 0, 0, 0, 0))
+    assert units.unit_factor("1/s")[1] == (0, 0, -1, 0, 0)
+
+
+def test_cases_reexports_the_unit_parser():
+    # the parser moved to tbal.units; `from tbal.cases import convert` keeps working
+    assert cases.convert is units.convert
+    assert cases.parse_quantity is units.parse_quantity
+    assert cases.unit_factor is units.unit_factor
+
+
+def test_did_you_mean_names_the_closest_option():
+    assert deck_schemas.did_you_mean("sytem", ["system", "case"]) == " (did you mean 'system'?)"
+    assert deck_schemas.did_you_mean("zzz", ["system", "case"]) == ""
+
+
+def test_schemas_are_reexported_by_cases():
+    assert cases.Field is deck_schemas.Field and cases.schema is deck_schemas.schema
+    assert cases.kinds() == ("r1_system", "r2_balloon", "r3_flight_test", "r4_linked_balloon")
 
 
 # ----------------------------------------------------------------------------- bundled decks
@@ -115,9 +132,9 @@ def test_r4_deck_round_trips_lacate():
 
 @pytest.mark.parametrize("run", [1, 2, 3, 4, 5])
 def test_r3_decks_build_the_flight_test_system(run):
-    from tbal import tethered_inputs
+    from tbal import tethered
 
-    assert cases.load(f"r3_run{run}").build() == tethered_inputs.flight_test_system(run)
+    assert cases.load(f"r3_run{run}").build() == tethered.flight_test_system(run)
 
 
 def test_r2_deck_combines_to_table_iii_totals():

@@ -13,8 +13,9 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from tbal import atmosphere, cli, progress
+from tbal import atmosphere, cli
 from tbal import scorecard as sc
+from tbal.booktools import progress
 
 COMMANDS = ["atmosphere", "cable", "weight", "system", "size", "modes", "scorecard", "rerun", "cases"]
 
@@ -51,6 +52,24 @@ def test_module_entry_point_runs():
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stderr
     assert "288.15" in proc.stdout
+
+
+def test_help_imports_no_numerics():
+    # `tbal --help` stays fast: the cli package imports numpy, pandas and the
+    # physics only inside the commands that need them
+    code = ("import sys, tbal.cli; tbal.cli.build_parser(); "
+            "print(sorted(m for m in ('numpy', 'pandas', 'scipy', 'tqdm', 'tbal.cases', "
+            "'tbal.atmosphere', 'tbal.sizing') if m in sys.modules))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]"
+
+
+def test_package_keeps_the_old_cli_names():
+    for name in ("FORMATS", "emit", "emit_sections", "add_command", "add_case_options",
+                 "case_from_args", "atmosphere_table", "system_frame", "cable_inputs",
+                 "modes_frame", "build_parser", "main"):
+        assert name in cli.__all__ and hasattr(cli, name)
 
 
 # ----------------------------------------------------------------------------- atmosphere

@@ -7,7 +7,9 @@ from numpy.testing import assert_allclose
 from scipy import integrate
 
 from tbal import derivatives as d
-from tbal import mass, published
+from tbal import mass, published, tail_derivatives
+from tbal.booktools import tables
+from tbal.diagnostics import r1_derivatives as r1_diag
 from tbal.reproductions import r1_derivatives
 
 COND = d.FlightCondition(0.0017555, 68.8, 80_000.0)
@@ -176,3 +178,103 @@ def test_trim_table_rows():
     assert list(t.index) == list(d.TRIM_TABLE_ROWS)
     assert np.all(np.isfinite(t["value"]))
     assert t.loc["M_q", "value"] < 0 and t.loc["R_p", "value"] < 0
+
+
+# ---- trim table and the chapter's helpers (moved out of book/r1/s4_aero_derivatives.ipynb) ----
+# derivatives.trim_derivatives('bj', 60,000 ft³, 3,000 ft, 1,200 lb, 'survival') before its
+# function-level imports moved to module level (recorded 2026-12-17)
+TRIM_REF = {
+    'L_alpha': 6483.745859817895,
+    'L_u': 37.26395345699503,
+    'L_w': 115.73882160019441,
+    'L_q': 2303.7473601028987,
+    'D_alpha': 1381.5021411386228,
+    'D_u': 18.730387931323804,
+    'D_w': 24.660656557260637,
+    'D_q': 413.70766105316727,
+    'M_q': -75248.28391482183,
+    'Y_p': 790.8833267004757,
+    'Y_r': 1649.4478131057722,
+    'N_p': -23633.78221282818,
+    'N_r': -49290.06475455907,
+    'R_beta': 44305.673966569906,
+    'R_v': 790.8833267004757,
+    'R_p': -26997.881860538473,
+    'R_r': -23633.78221282818,
+}
+TRIM_ATTRS_REF = {'alpha_deg': 7.569168368252887, 'speed_fps': 56.02049312559273, 'q_lb_ft2': 3.4131509070209307, 'cl': 0.19953367583129075, 'cd': 0.10029379083451828, 'cl_alpha': 1.2394708756235693, 'cd_alpha': 0.26409604965624267, 'dc_pitch_x': 46.80227054451925, 'dc_yaw_x': 46.43588993613172}
+DC_SHIFT_REF = 12.785131481571234  # book/r1/s4 glue s4-dc-shift
+
+
+def test_trim_derivatives_unchanged():
+    t = d.trim_derivatives("bj", 60_000.0, 3_000.0, 1_200.0, "survival")
+    assert_allclose(t["value"].to_numpy(), [TRIM_REF[k] for k in t.index], rtol=1e-12)
+    for k, v in TRIM_ATTRS_REF.items():
+        assert_allclose(t.attrs[k], v, rtol=1e-12, err_msg=k)
+
+
+def test_tail_functions_reexported():
+    for name in ("tail_lift_slope", "span_integrals", "tail_loads", "tail_rate_coefficients"):
+        assert getattr(d, name) is getattr(tail_derivatives, name)
+        assert name in d.__all__
+
+
+def test_derivative_and_system_labels():
+    assert r1_diag.derivative_label("L_alpha") == "∂L/∂α"
+    assert r1_diag.derivative_label("R_beta") == "∂R/∂β"
+    assert r1_diag.derivative_label("M_q") == "∂M/∂q"
+    assert r1_diag.system_label("gac1649_80k_nolaro") == "GAC 1649 80k NOLARO"
+    assert r1_diag.system_label("bj_60k_amgal") == "BJ 60k Amgal"
+    assert r1_diag.system_label("vee_100k") == "Vee 100k"
+
+
+def test_format_number():
+    assert tables.format_number(12345.6) == "12,346"
+    assert tables.format_number(-0.000123456) == "-0.0001235"
+    assert tables.format_number(3.14159) == "3.142"
+    assert tables.format_number("lb/rad") == "lb/rad"
+
+
+def test_r3_pitching_moment_curve():
+    a0 = r1_diag.r3_trim_alpha_deg()
+    curve = r1_diag.r3_pitching_moment_curve(np.array([-10.0, a0, 25.0]))
+    lon = r1_diag.r3_longitudinal_coefficients(a0)
+    assert_allclose(curve["cm_hull_centre"].iloc[1], lon.cm, rtol=1e-15)
+    # the transfer at the trim is the one of the derivative table (R1 Fig. 19)
+    t = r1_diag.r3_derivative_table()
+    cond = r1_diag.r3_flight_condition()
+    cm_d = t.loc["M_u", "about_dynamic_centre"] * cond.speed_fps / (2 * cond.dynamic_pressure * cond.volume_ft3)
+    assert_allclose(curve["cm_dynamic_centre"].iloc[1], cm_d, rtol=1e-12)
+    assert_allclose(r1_diag.r3_dynamic_centre_shift_ft(), DC_SHIFT_REF, rtol=1e-12)
+    assert_allclose(r1_diag.r3_dynamic_centre_shift_ft(),
+                    t.attrs["dc_pitch_x"] - t.attrs["x_hull_centre"], rtol=1e-12)
+
+
+def test_r3_tail_rate_comparison():
+    t = r1_diag.r3_tail_rate_comparison()
+    assert list(t.index) == ["C_Lq", "C_mq", "C_Yr", "C_nr", "C_lr", "C_Yp", "C_np", "C_lp"]
+    lon = r1_diag.r3_longitudinal_coefficients()
+    assert_allclose(t.loc["C_Lq", "R3 Tables IV-V (1/rad)"], lon.cl_q)
+    # the tail alone gives the signs of all eight (book/r1/s4)
+    assert (np.sign(t.iloc[:, 0]) == np.sign(t.iloc[:, 1])).all()
+
+
+def test_r3_longitudinal_table():
+    t = r1_diag.r3_longitudinal_table(5.0)
+    ref = r1_diag.r3_derivative_table()
+    trim = t.columns[0]
+    assert t.columns[1] == "your α (5.0°)" and t.columns[-1] == "unit"
+    assert_allclose(t[trim].to_numpy(), ref.loc[t.index, "about_hull_centre"].to_numpy(), rtol=1e-15)
+
+
+def test_system_tables():
+    table = r1_diag.r1_system_derivative_tables()
+    systems = [s for s in table.columns if s != "unit"]
+    t = r1_diag.system_table(table, systems[:2])
+    assert t.index.name == "derivative at operational trim (unit)"
+    assert t.index[0] == f"∂L/∂α ({table['unit'].iloc[0]})"
+    assert list(t.columns) == [r1_diag.system_label(s) for s in systems[:2]]
+    r = r1_diag.reader_system_table(systems[0], "operational")
+    assert_allclose(r.iloc[:, 0].to_numpy(), r.iloc[:, 1].to_numpy(), rtol=1e-15)
+    s = r1_diag.reader_system_table(systems[0], "survival")
+    assert (s.iloc[:, 1].abs() >= s.iloc[:, 0].abs() * (1 - 1e-9)).any()

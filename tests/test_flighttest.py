@@ -246,3 +246,21 @@ def test_fit_heavily_damped_few_crossings(rng):
     fit = ft.fit_damped_sinusoid(t, x)
     assert_allclose(fit.natural_frequency_rad_s, 0.0693, rtol=0.005)
     assert_allclose(fit.damping_ratio, 0.55, rtol=0.005)
+
+
+def test_cycle_period():
+    t = np.linspace(0.0, 100.0, 2001)
+    x = np.sin(2 * np.pi * t / 12.5) + 0.0 * t
+    assert_allclose(ft.cycle_period(t, x, 20.0), 12.5, rtol=2e-3)
+    assert np.isnan(ft.cycle_period(t, x, 95.0))        # no full cycle left
+    with pytest.raises(ValueError, match="same shape"):
+        ft.cycle_period(t, x[:-1])
+
+
+def test_flight_log_is_read_by_the_case_builder():
+    """flighttest keeps its public names; the Table VI reading lives in tbal.tethered.cases."""
+    from tbal.tethered import cases
+
+    assert ft.flight_test_log is cases.flight_test_log
+    assert ft.release_tension_ratio is cases.release_tension_ratio
+    assert "published" not in vars(ft)

@@ -1,14 +1,25 @@
-"""Tests of tbal.highalt: R4's generalized balloon-train model (LACATE)."""
+"""Tests of tbal.highalt: R4's generalized balloon-train model (LACATE).
 
+Also the R4 chapter helpers (tbal.diagnostics.r4_highalt and its figures) and the
+shape of the book/r4 notebooks (no functions in cells, last cell a scorecard check).
+"""
+
+import json
 import warnings
+from pathlib import Path
 
 import control
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from scipy.integrate import quad
+
 from tbal import highalt as h
 from tbal import published
+from tbal.diagnostics import r4_highalt as diag
+from tbal.diagnostics import r4_highalt_figures as figs
+from tbal.highalt import buoyancy, gusts, matrices, modal, response, spin
 from tbal.units import FT_M, LB_N, SLUG_FT3_KG_M3, SLUG_KG
 
 
@@ -494,3 +505,256 @@ def test_exact_propagation_damped_first_order_states():
     assert_allclose(a.q, b.q, rtol=0, atol=1e-7 * np.abs(b.q).max())
     with pytest.raises(ValueError, match="method"):
         s.gust_response(3, g, 20.0, method="euler")
+
+
+
+# --- free functions behind the model's methods -------------------------------------------
+
+def test_free_functions_match_methods(sys):
+    assert_allclose(buoyancy.equivalent_diameter(sys.V_b), sys.equivalent_diameter(), rtol=1e-15)
+    assert_allclose(buoyancy.buoyancy_spring(sys.V_b, sys.g, sys.rho_a, sys.P0, sys.gamma_h),
+                    sys.buoyancy_spring(), rtol=1e-15)
+    rate = 0.1365
+    assert_allclose(spin.apparent_spin_inertia(rate, sys.D, sys.rho_a, sys.mu_a, sys.rho_h,
+                                               sys.mu_h), sys.apparent_spin_inertia(rate),
+                    rtol=1e-15)
+    assert_allclose(spin.spin_damping(0.01, sys.alpha, sys.rho_a, sys.mu_a, sys.D),
+                    sys.spin_damping(0.01), rtol=1e-15)
+    mats = sys.matrices(1)
+    assert_allclose(modal.solve_modes(mats).frequencies, sys.modes(1).frequencies, rtol=1e-15)
+    r = response.simulate(mats, 10.0, 101, h.gust_case(1))
+    assert_allclose(r.q, sys.gust_response(1, 1, 10.0, n_points=101).q, rtol=0, atol=1e-15)
+
+
+def test_stokes_layer_coefficient_air_only():
+    # without helium only the air layer: (π/12) D⁴ ρ_a (2 μ_a/ρ_a)^½
+    c = spin.stokes_layer_coefficient(400.0, 8e-6, 3e-7, 0.0, 4e-7)
+    assert_allclose(c, np.pi / 12 * 400.0**4 * 8e-6 * np.sqrt(2 * 3e-7 / 8e-6), rtol=1e-14)
+    with pytest.raises(ValueError, match="D"):
+        spin.stokes_layer_coefficient(-1.0, 8e-6, 3e-7, 0.0, 4e-7)
+
+
+def test_pendulation_matrices_reject_plane_3():
+    with pytest.raises(ValueError, match="planes 1 and 2"):
+        matrices.pendulation_matrices(3, m_translation=1.0, r=(1, 1, 1), sigma=(1, 1, 1),
+                                      i_balloon=1.0, i_platform=0.0, eps3=0.0, sigma0=2.0,
+                                      g=32.2, C0=0.0, rho_V=1.0, m0_star=0.5)
+
+
+def test_state_matrices_full_rank_plane_1(sys):
+    sm = response.state_matrices(sys.matrices(1))
+    assert sm.A.shape == (8, 8) and sm.B.shape == (8, 6)
+    assert_allclose(sm.C, np.eye(8), atol=0)
+
+
+# --- physics moved out of the book/r4 notebooks ------------------------------------------
+
+def test_mass_metric_cosines_of_exact_modes_are_identity(sys):
+    # modes of a symmetric problem are M-orthogonal (plane 1 with the drift mode)
+    res = sys.modes(1)
+    assert_allclose(modal.mass_metric_cosines(res.shapes, sys.matrices(1).M), np.eye(4),
+                    atol=1e-10)
+
+
+def test_mass_metric_cosines_simple_case():
+    # two vectors 45° apart in a metric that doubles the first axis
+    M = np.diag([2.0, 1.0])
+    X = np.array([[1.0, 0.0], [0.0, 1.0]]).T
+    assert_allclose(modal.mass_metric_cosines(X, M), np.eye(2), atol=1e-15)
+    X = np.array([[1.0, 1.0], [1.0, -2.0]]).T  # x1ᵀ M x2 = 2 - 2 = 0
+    assert_allclose(modal.mass_metric_cosines(X, M)[0, 1], 0.0, atol=1e-15)
+    X = np.array([[1.0, 0.0], [1.0, 1.0]]).T  # cos = 2 / (√2 √3)
+    assert_allclose(modal.mass_metric_cosines(X, M)[0, 1], 2 / np.sqrt(6), rtol=1e-14)
+    with pytest.raises(ValueError, match="shapes"):
+        modal.mass_metric_cosines(np.ones(3), M)
+    with pytest.raises(ValueError, match="mass norm"):
+        modal.mass_metric_cosines(np.zeros((2, 2)), M)
+
+
+def test_table_2_orthogonality_supports_the_errata(sys):
+    # R4 Table 2 with the printed 0.35 and 5.2 is not M-orthogonal (cosines up to 0.05);
+    # with the errata values 0.32 and 5.4 it is, to two-figure rounding (< 0.005)
+    ortho = diag.table_2_orthogonality(sys)
+    assert_allclose(ortho.iloc[:, 0].abs().max(), 0.0521, atol=5e-5)
+    assert ortho.iloc[:, 1].abs().max() < 0.005
+    assert list(ortho.index) == ["2-3", "2-4", "3-4"]
+
+
+def test_bounce_period(sys):
+    # plane 3's u3 is uncoupled: 2π ((m0* + σ0) / K(0))^½ is its modal period
+    expected = 2 * np.pi * np.sqrt((sys.m0_star + sys.sigma(0)) / sys.K0)
+    assert_allclose(sys.bounce_period(), expected, rtol=1e-14)
+    assert_allclose(sys.bounce_period(), sys.modes(3).periods[1], rtol=1e-10)
+    assert_allclose(sys.bounce_period(), 302.3, rtol=5e-4)  # s, Table 1's K(0) = 0.12 lb/ft
+    k0 = sys.buoyancy_spring()
+    assert_allclose(sys.bounce_period(k0), sys.replace(K0=k0).modes(3).periods[1], rtol=1e-10)
+    assert_allclose(buoyancy.bounce_period(2.0, 8.0), 4 * np.pi, rtol=1e-15)
+    with pytest.raises(ValueError, match="K0"):
+        buoyancy.bounce_period(0.0, 1.0)
+
+
+def test_helium_density(sys):
+    # ideal gases at one p and T: ρ_He/ρ_air = M_He/M_air = 4.0026/28.9644
+    assert_allclose(buoyancy.helium_density(sys.rho_a), 7.9e-6 * 4.0026 / 28.9644, rtol=1e-12)
+    assert_allclose(buoyancy.helium_density(1.225), 0.1693, rtol=1e-3)  # kg/m³ at sea level
+    with pytest.raises(ValueError, match="rho_a"):
+        buoyancy.helium_density(-1.0)
+
+
+def test_rigid_connector_frequency(sys):
+    # two inertias on one spring; the torsional mode tends to it as k3 grows
+    i_b = sys.I33_1 + sys.I33_star
+    assert_allclose(sys.rigid_connector_frequency(),
+                    np.sqrt(sys.k2 * (1 / i_b + 1 / sys.I33_3)), rtol=1e-14)
+    assert_allclose(sys.rigid_connector_frequency(), 6.455, rtol=1e-3)  # rad/s for LACATE
+    stiff = sys.replace(k3=1e9).modes(3).frequencies[-1]
+    assert_allclose(stiff, sys.rigid_connector_frequency(), rtol=1e-6)
+    assert_allclose(spin.rigid_connector_frequency(2.0, 1.0, 1.0), 2.0, rtol=1e-15)
+    with pytest.raises(ValueError, match="i_platform"):
+        spin.rigid_connector_frequency(1.0, 1.0, 0.0)
+
+
+def test_pulse_spectra_match_quadrature():
+    g = h.GustPulse(0.0, 0.005, 0.0, 2.0, 6.0, 3.0, 100.0)
+    om = np.array([0.0, 0.1365, 0.7383, 3.0395])
+    rate, vel = gusts.pulse_spectra(g, om)
+    end = g.trise + g.width + g.tfall
+    for k, w in enumerate(om):
+        for fn, spec in ((g.rate, rate), (g.velocity, vel)):
+            re = quad(lambda t: fn(t) * np.cos(w * t), 0, end, points=[2.0, 8.0], limit=200)[0]
+            im = quad(lambda t: -fn(t) * np.sin(w * t), 0, end, points=[2.0, 8.0], limit=200)[0]
+            assert_allclose(spec[k], re + 1j * im, rtol=1e-8, atol=1e-12)
+    assert_allclose(vel[0], 0.005 * (1.0 + 6.0 + 1.5), rtol=1e-14)  # the pulse's area
+
+
+# --- chapter helpers (tbal.diagnostics.r4_highalt) ---------------------------------------
+
+def test_input_changes(sys):
+    assert diag.input_changes(sys, sys).empty
+    df = diag.input_changes(sys.replace(m3=12.0, k3=100.0), sys)
+    assert list(df.index) == ["m3", "k3"]
+    assert df.loc["m3", "your system"] == "12" and df.loc["m3", "R4 LACATE"] == "11.66"
+
+
+def test_table_1_notes(sys):
+    n = diag.table_1_notes(sys)
+    assert_allclose(n.k0_helium, sys.buoyancy_spring(), rtol=1e-15)
+    assert_allclose(n.k0_air, 0.1145, rtol=1e-3)  # lb/ft, eq. 6 with γ = 1.4
+    assert_allclose(sys.apparent_spin_inertia(n.spin_rate_i33), sys.I33_star, rtol=1e-12)
+    assert_allclose(n.spin_turn_hours, 2 * np.pi / n.spin_rate_i33 / 3600, rtol=1e-15)
+    assert_allclose(diag.mode_2_frequency_from_period(), 2 * np.pi / 46.1, rtol=1e-12)
+
+
+def test_frequency_and_spin_tables(sys):
+    f = diag.frequency_table(sys)
+    assert f.loc[1, ("R4 Table 2", "τ (s)")] == "—"
+    assert f.loc[3, ("tbal, R4 Table 1", "τ (s)")] == "8.51"
+    assert ("your system", "Ω (rad/s)") in diag.frequency_table(sys, sys.replace(m3=12.0))
+    t = diag.spin_mode_table(sys, sys.replace(I33_2=6.0))
+    assert list(t.index) == ["rigid spin", "bounce", "torsion 1", "torsion 2"]
+    assert t.loc["bounce", ("R4 LACATE (tbal)", "τ (s)")] == f"{sys.bounce_period():.4g}"
+
+
+def test_choice_row_and_model_choices(sys):
+    row = diag.choice_row(sys)
+    assert row["bounce period, eq. 6 K(0) (s)"] == f"{sys.bounce_period(sys.buoyancy_spring()):.0f}"
+    assert row["torsional Ω (rad/s)"] == f"{sys.modes(3).frequencies[-1]:.2f}"
+    ch = diag.model_choices(sys)
+    assert ch.table.shape == (9, 9)
+    assert_allclose(ch.rho_helium, buoyancy.helium_density(sys.rho_a), rtol=1e-15)
+    # R4's design float (130,000 ft) lies a little below the ρ_a level: higher pressure
+    assert sys.P0 < ch.p_design < 1.05 * sys.P0
+    # the consistent moment sign more than doubles the case-1 platform peak
+    assert float(ch.table.iloc[1]["peak θ(3) case 1 (deg)"]) > 0.02
+
+
+def test_gust_helpers(sys, responses):
+    assert_allclose(diag.peak_platform_angle_deg(responses[1]),
+                    np.abs(responses[1].q[3]).max() * 180 / np.pi, rtol=1e-14)
+    assert_allclose(diag.repeat_to_period_ratio(sys), 25.05 / sys.modes(1).periods[2],
+                    rtol=1e-3)
+    peaks = diag.peak_table(responses, responses, 0.02, responses, "eq13")
+    assert peaks.shape == (2, 4)
+    tab = diag.fig_5_table()
+    assert list(tab.columns) == ["unit", "case 1", "case 2"]
+    part = {c: sys.modal_participation(responses[c]) for c in (1, 2)}
+    factors = diag.modal_factor_table(sys.modal_gust_gains(1, 1), part)
+    assert list(factors.columns) == ["mode 1", "mode 2", "mode 3", "mode 4"]
+
+
+def test_damped_spin_response(sys):
+    r = diag.damped_spin_response(sys, 0.01, 2.0, 1.0, 5.0)
+    ref = sys.replace(c1=sys.spin_damping(0.01), c3=2.0).initial_response(
+        3, [0, 0, 0, np.pi / 180], 5.0)
+    assert_allclose(r.q, ref.q, rtol=0, atol=1e-15)
+    assert_allclose(r.q[3, 0], np.pi / 180, rtol=1e-12)
+
+
+def test_figures_build(sys, responses):
+    mine = sys.replace(m3=14.0, k3=500.0)
+    assert len(figs.chain_figure(sys).axes) == 1
+    assert len(figs.mode_shapes_figure(sys, mine).axes) == 4
+    assert len(figs.gust_pulses_figure(20.0, 201).axes) == 2
+    assert len(figs.platform_response_figure(responses[1], 0.02, responses[2]).axes) == 2
+    assert len(figs.torsion_k3_figure(sys, mine, n_points=5).axes) == 1
+    r = sys.initial_response(3, [0, 0, 0, 0.01], 2.0, n_points=21)
+    assert len(figs.spin_response_figure(r, r).axes) == 2
+
+
+# --- the book/r4 chapters narrate, call and plot -----------------------------------------
+
+_BOOK_R4 = sorted((Path(__file__).resolve().parents[1] / "book" / "r4").glob("*.ipynb"))
+
+
+@pytest.mark.parametrize("path", _BOOK_R4, ids=lambda p: p.stem)
+def test_r4_notebook_shape(path):
+    nb = json.loads(path.read_text())
+    code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+    sources = ["".join(c["source"]) for c in code]
+    assert "parameters" in code[0]["metadata"].get("tags", [])
+    assert all(not c["outputs"] and c["execution_count"] is None for c in code)
+    for src in sources:
+        lines = src.splitlines()
+        assert not any(l.lstrip().startswith(("def ", "class ")) for l in lines), src[:80]
+        assert len(lines) <= 25, src[:80]
+    imports = [i for i, s in enumerate(sources)
+               if any(l.startswith(("import ", "from ")) for l in s.splitlines())]
+    assert imports == [1], "imports belong in the first cell after the parameters"
+    assert "scorecard.check(" in sources[-1]
+
+
+# --- input domain of the free functions (property-based) ---------------------------------
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+# physical magnitudes (|x| in [1e-30, 1e30]) plus zero, the non-finite values and negatives
+_ANY = st.one_of(st.floats(-1e30, 1e30).filter(lambda x: x == 0 or abs(x) >= 1e-30),
+                 st.sampled_from([np.nan, np.inf, -np.inf]))
+_POS = st.floats(1e-6, 1e6)
+
+
+@settings(max_examples=60, deadline=None)
+@given(k0=_ANY, mass=_ANY, rho=_ANY, k2=_ANY, ib=_ANY, ip=_ANY)
+def test_moved_functions_finite_or_value_error(k0, mass, rho, k2, ib, ip):
+    for fn, args in ((buoyancy.bounce_period, (k0, mass)), (buoyancy.helium_density, (rho,)),
+                     (spin.rigid_connector_frequency, (k2, ib, ip))):
+        try:
+            out = fn(*args)
+        except ValueError:
+            continue
+        assert np.isfinite(out) and out >= 0
+
+
+@settings(max_examples=40, deadline=None)
+@given(trise=_POS, width=st.floats(0, 1e3), tfall=_POS, omega=st.floats(0, 1e3))
+def test_pulse_spectra_finite_and_bounded(trise, width, tfall, omega):
+    g = h.GustPulse(0.0, 1.0, 0.0, trise, width, tfall, trise + width + tfall)
+    rate, vel = gusts.pulse_spectra(g, omega)
+    assert np.all(np.isfinite(rate)) and np.all(np.isfinite(vel))
+    # |ŵ̇| ≤ ∫|ẇ| dt = 2 Δv, and |ŵ| ≤ the pulse's area
+    area = trise / 2 + width + tfall / 2
+    assert np.abs(rate[0]) <= 2.0 * (1 + 1e-12)
+    assert np.abs(vel[0]) <= area * (1 + 1e-12)
+    if omega * max(trise, width, tfall) < 1e-6:  # long-wave limit: the area
+        assert_allclose(vel[0], area, rtol=1e-5)

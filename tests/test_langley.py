@@ -1,4 +1,8 @@
-"""Tests for tbal.langley (R2): extraction round trips, reference values, bad input."""
+"""Tests for tbal.langley (R2): extraction round trips, reference values, bad input.
+
+The public names are used through the package (``L``); functions the book's R2 chapters call
+through their module (``aerostatics``, ``pendulum``, ...) are tested at the end.
+"""
 
 import numpy as np
 import pytest
@@ -6,7 +10,11 @@ from numpy.testing import assert_allclose
 
 from tbal import langley as L
 from tbal import published, scorecard
-from tbal.atmosphere import M_AIR
+from tbal.atmosphere import M_AIR, M_HELIUM
+from tbal.diagnostics import r2_langley as r2diag
+from tbal.langley import aerostatics, apparent_mass, chamber_density, inertia, pendulum, tow_campaign, yaw_pendulum
+from tbal.langley import cases as r2
+from tbal.units import G0_MS2
 
 RT = 1e-9  # round-trip tolerance
 
@@ -227,7 +235,6 @@ def test_pendulum_bad_input(call):
         call()
 
 
-
 # ---------------------------------------------------- chamber-density method
 def test_chamber_density_fit_round_trip_and_standard_errors():
     # R2 Figs 12-13: synthesized straight line I(rho) -> fit recovers intercept and slope
@@ -379,12 +386,16 @@ def test_r2_scorecard_within_tolerance(table):
 
 
 # ------------------------------------------------------------ documentation
+_MODULES = ("aerostatics", "inertia", "apparent_mass", "pendulum", "yaw_pendulum", "pendulum_montecarlo",
+            "chamber_density", "towcable", "towtest", "towfit", "tow_campaign", "derivatives", "cases")
+
+
 def _public_objects():
     import inspect
 
-    from tbal import langley_aerostatics, langley_derivatives, langley_inertia, langley_pendulum, langley_towtest
+    import importlib
 
-    for mod in (langley_aerostatics, langley_inertia, langley_pendulum, langley_towtest, langley_derivatives):
+    for mod in (importlib.import_module(f"tbal.langley.{m}") for m in _MODULES):
         for name in mod.__all__:
             obj = getattr(mod, name)
             if inspect.isfunction(obj) or inspect.isclass(obj):
@@ -402,3 +413,222 @@ def test_public_api_documents_every_parameter(name, obj):
     sig = inspect.signature(obj)
     missing = [p for p in sig.parameters if p not in ("self", "cls") and p not in documented]
     assert not missing, f"{name}: undocumented parameters {missing}"
+
+
+# ------------------------------------------- functions moved out of the book's R2 chapters
+
+
+def test_net_buoyancy_perfect_gas_and_temperature_sweep():
+    # B = (rho_air - rho_He) g V (R2 eq. 2); at 288.15 K and 19.0 m^3 about 197 N (Table II: 190 N measured)
+    v = 19.0
+    b = aerostatics.net_buoyancy(v)
+    rho_a, rho_h = L.gas_density(molar_mass_kg_kmol=M_AIR), L.gas_density()
+    assert_allclose(b, (rho_a - rho_h) * G0_MS2 * v, rtol=1e-14)
+    assert_allclose(b, 197.0, rtol=0.01)
+    temps = np.array([273.0, 288.15, 313.0])
+    sweep = aerostatics.net_buoyancy(v, 101325.0, temps, 250.0)
+    assert sweep.shape == (3,) and np.all(np.diff(sweep) < 0)
+    # consistent with eq. 2 inverted by hull_volume
+    assert_allclose(L.hull_volume(sweep[1], 101325.0, 101575.0, 288.15), v, rtol=1e-12)
+    with pytest.raises(ValueError):
+        aerostatics.net_buoyancy(-1.0)
+    with pytest.raises(ValueError):
+        aerostatics.net_buoyancy(19.0, gas_overpressure_pa=-5.0)
+
+
+def test_matching_temperature_inverts_net_buoyancy():
+    b = aerostatics.net_buoyancy(18.9, 101325.0, 301.7)
+    assert_allclose(aerostatics.matching_temperature(18.9, b), 301.7, rtol=1e-12)
+    # R2 Table II: 190 N from the 18.9 m^3 of Table I needs about 298 K
+    assert_allclose(aerostatics.matching_temperature(18.9, 190.0), 297.5, atol=1.5)
+    with pytest.raises(ValueError):
+        aerostatics.matching_temperature(18.9, 0.0)
+
+
+def test_reference_area():
+    # R2: S = V_b^(2/3) = 7.12 m^2 for 19.0 m^3
+    assert_allclose(aerostatics.reference_area(19.0), 7.12, rtol=1e-3)
+    assert_allclose(aerostatics.reference_area(np.array([1.0, 8.0])), [1.0, 4.0], rtol=1e-14)
+
+
+def test_radius_of_gyration():
+    assert_allclose(inertia.radius_of_gyration(4.0, 9.0), 1.5, rtol=1e-15)
+    g = L.gas_properties([0.0, 2.0], [0.5, 0.5], 1.0)
+    assert_allclose(inertia.radius_of_gyration(g.mass_kg, g.i_xx_kg_m2), 0.5 / np.sqrt(2.0), rtol=1e-12)
+    with pytest.raises(ValueError):
+        inertia.radius_of_gyration(0.0, 1.0)
+
+
+def test_apparent_inertia_bound_parallel_axes():
+    # hull 10 kg at 2 m with 5 kg m^2; target 15 kg at 3 m -> fins 5 kg at 5 m; bound 5 + 10*1 + 5*4
+    b = apparent_mass.apparent_inertia_bound(10.0, 2.0, 5.0, 15.0, 3.0)
+    assert_allclose([b.hull_about_c_kg_m2, b.fin_mass_kg, b.fin_station_m, b.bound_kg_m2], [15.0, 5.0, 5.0, 35.0],
+                    rtol=1e-14)
+    with pytest.raises(ValueError):
+        apparent_mass.apparent_inertia_bound(10.0, 2.0, 5.0, 9.0, 3.0)
+
+
+def test_lateral_apparent_mass_hull_part(hull):
+    a = L.lateral_apparent_mass(*hull, 1.225, 5.5, 1.4)
+    vol = L.gas_properties(*hull, 1.0)
+    assert_allclose(a.hull_centroid_m, vol.centroid_m, rtol=1e-14)
+    assert_allclose(a.hull_i_yy_kg_m2, a.k_prime * 1.225 * vol.i_yy_kg_m2, rtol=1e-14)
+    # the whole apparent mass about c: hull part transferred plus fins, at least the bound for its own c
+    b = apparent_mass.apparent_inertia_bound(a.hull_kg, a.hull_centroid_m, a.hull_i_yy_kg_m2, a.m_y_a_kg, a.c_m)
+    assert a.i_yy_a_kg_m2 >= b.bound_kg_m2 - 1e-9
+
+
+def test_gas_rt_ratio_and_roll_increments_invert_eq_13():
+    r = pendulum.gas_rt_ratio()
+    assert_allclose(r, M_AIR / M_HELIUM, rtol=1e-14)
+    assert_allclose(r, 7.24, atol=0.005)  # R2's value for air over helium
+    assert_allclose(r, L.gas_density(molar_mass_kg_kmol=M_AIR) / L.gas_density(), rtol=1e-14)
+    d_air, d_he = pendulum.roll_inertia_increments(1.58, 0.24, r)
+    assert_allclose([d_air, d_he], [1.58 + r * 0.24, 1.82], rtol=1e-14)
+    assert_allclose(L.separate_gas_and_apparent_roll(d_air, d_he, r), [1.58, 0.24], rtol=1e-12)
+    with pytest.raises(ValueError):
+        pendulum.roll_inertia_increments(1.0, 0.2, 0.9)
+
+
+def test_trifilar_campaign_round_trip():
+    # R2 Table III best estimates through the three roll tests of eqs 10-13 and back
+    r = pendulum.gas_rt_ratio()
+    t = pendulum.synthesize_trifilar_tests(6.81, 1.58, 0.24, r, 8.58, 2.0, 0.5, 190.0, 1.0, 4.0)
+    assert_allclose(t.tension_vacuum_n, (8.58 + 2.0) * G0_MS2, rtol=1e-14)
+    assert t.tension_helium_n < 0 < t.tension_air_n  # the helium-filled balloon pulls up
+    assert_allclose(t.period_vacuum_s, L.trifilar_period(7.31, t.tension_vacuum_n, 1.0, 4.0), rtol=1e-14)
+    assert_allclose(pendulum.reduce_trifilar_tests(t, 0.5, r), [6.81, 1.58, 0.24], rtol=RT)
+
+
+def test_frame_rod_inertia():
+    assert_allclose(pendulum.frame_rod_inertia(2.0, 3.0), 1.5, rtol=1e-15)
+    assert_allclose(pendulum.frame_rod_inertia([1.0, 2.0], 6.0), [3.0, 6.0], rtol=1e-15)
+    with pytest.raises(ValueError):
+        pendulum.frame_rod_inertia(-1.0, 1.0)
+
+
+@pytest.mark.parametrize("air", [True, False])
+def test_knife_edge_inertias_eq_16(air):
+    truth, s = L.YawTruth(), L.YawSetup(frame_length_m=3.17, air_inflated=air)
+    ke = yaw_pendulum.knife_edge_inertias(truth, s)
+    mf = s.frame_mass_per_length_kg_m * 3.17
+    assert_allclose([ke.l_q_m, ke.frame_mass_kg, ke.frame_cg_m, ke.frame_inertia_kg_m2],
+                    [3.17 + 7.64, mf, 3.17 / 2, mf * 3.17**2 / 12], rtol=1e-14)
+    gas_m = truth.air_gas_mass_kg if air else truth.m_g_kg
+    assert ke.gas_mass_kg == gas_m
+    lq = ke.l_q_m
+    vac = (truth.i_zz_s + truth.m_s_kg * (lq - truth.a_m) ** 2 + ke.frame_inertia_kg_m2 + mf * ke.frame_cg_m**2
+           + s.ballast_kg * lq**2)
+    assert_allclose(ke.vacuum_kg_m2, vac, rtol=1e-12)
+    inc = (ke.gas_inertia_kg_m2 + gas_m * (lq - truth.b_m) ** 2 + truth.i_zz_a
+           + truth.m_y_a_kg * (lq - truth.c_m) ** 2)
+    assert_allclose(ke.increment_kg_m2, inc, rtol=1e-12)
+    if not air:
+        return  # the helium-filled balloon on this frame floats (K < 0): no compound test to synthesize
+    # the synthesized compound test is built on the same inertias
+    cp, _ = L.synthesize_yaw_tests(truth, s)
+    k_vac = L.compound_restoring_moment(s.ballast_kg, lq, 0.0, truth.b_m, truth.m_s_kg, truth.a_m, mf, ke.frame_cg_m)
+    assert_allclose(L.compound_inertia(k_vac, cp.period_vacuum_s), ke.vacuum_kg_m2, rtol=1e-12)
+
+
+def test_draw_density_tests_is_one_seeded_draw():
+    rho = np.linspace(0.012, 1.29, 6)
+    d = chamber_density.draw_density_tests(rho, 7.31, 3.3, 1.225, 0.01, np.random.default_rng(4))
+    z = np.random.default_rng(4).standard_normal(6)
+    true = L.chamber_inertia(rho, 7.31, 3.3, 1.225)
+    assert_allclose(d.true_kg_m2, true, rtol=1e-15)
+    assert_allclose(d.measured_kg_m2, true * (1 + 0.01 * z), rtol=1e-15)
+    assert_allclose(d.sigma_kg_m2, 0.01 * true, rtol=1e-15)
+    f = L.fit_inertia_vs_density(rho, d.measured_kg_m2, d.sigma_kg_m2)
+    assert_allclose([d.fit.intercept_kg_m2, d.fit.slope_m5], [f.intercept_kg_m2, f.slope_m5], rtol=1e-12)
+    with pytest.raises(ValueError):
+        chamber_density.draw_density_tests(rho, 7.31, 3.3, 1.225, 0.0, np.random.default_rng(0))
+
+
+def test_tow_polynomial_forces():
+    poly = L.published_polynomials()
+    a, q, s, c = np.radians(8.0), 61.25, 7.12, 7.64
+    lift, drag, mom = poly.forces(a, q, s, c)
+    assert_allclose([lift, drag, mom], [poly.lift_coefficient(a) * q * s, poly.drag_coefficient(a) * q * s,
+                                        poly.moment_coefficient(a) * q * s * c], rtol=1e-15)
+    with pytest.raises(ValueError):
+        poly.forces(a, -1.0, s, c)
+
+
+def test_synthetic_tow_campaign_without_scatter_recovers_the_curves(tow):
+    poly = L.published_polynomials()
+    angles = np.radians([0.0, 6.0, 12.0])
+    runs = tow_campaign.synthetic_tow_campaign(tow, poly, angles, [6.0, 12.0], 1.225,
+                                               tow_campaign.TowScatter(0.0, 0.0, 0.0), seed=0)
+    assert len(runs) == 6
+    assert_allclose(np.radians(runs.alpha_t_deg), np.repeat(angles, 2), atol=1e-9)
+    pa = tow_campaign.per_angle_coefficients(runs, tow.reference_area_m2, tow.reference_length_m)
+    a = np.radians(pa.alpha_t_deg)
+    assert_allclose(pa.CL, poly.lift_coefficient(a), atol=1e-8)
+    assert_allclose(pa.CD, poly.drag_coefficient(a), atol=1e-8)
+    assert_allclose(pa.Cm, poly.moment_coefficient(a), atol=1e-8)
+    # a buoyancy error common to one angle's runs goes into the intercept, not the coefficient
+    noisy = tow_campaign.synthetic_tow_campaign(tow, poly, angles, [6.0, 12.0], 1.225,
+                                                tow_campaign.TowScatter(0.0, 0.0, 5.0), seed=1)
+    pa2 = tow_campaign.per_angle_coefficients(noisy, tow.reference_area_m2, tow.reference_length_m)
+    assert_allclose(pa2.CL, pa.CL, atol=1e-6)
+    # refit of R2's forms: with three angles only the lowest powers are determined; the C_m line is exact
+    refit = tow_campaign.refit_polynomials(pa, poly.alpha0_rad)
+    assert_allclose(refit.cm, poly.cm, rtol=1e-6)
+
+
+def test_tow_campaign_is_seeded(tow):
+    poly = L.published_polynomials()
+    a = tow_campaign.synthetic_tow_campaign(tow, poly, [0.1], [8.0], 1.225, seed=3)
+    b = tow_campaign.synthetic_tow_campaign(tow, poly, [0.1], [8.0], 1.225, seed=3)
+    assert_allclose(a.to_numpy(float), b.to_numpy(float), rtol=0)
+
+
+def test_cases_read_r2_tables():
+    c = r2.mass_components("best_estimate")
+    assert_allclose([c.m_s_kg, c.a_m, c.m_y_a_kg, c.i_yy_a_kg_m2], [8.58, 4.72, 23.9, 76.5], rtol=1e-12)
+    # R2 leaves the experimental I_yy,g blank and uses the analytical value
+    assert r2.mass_components("experimental").i_yy_g_kg_m2 == r2.mass_components("analytical").i_yy_g_kg_m2
+    with pytest.raises(ValueError):
+        r2.mass_components("measured")
+    t = r2.yaw_truth()
+    assert_allclose([t.m_s_kg, t.i_zz_s, t.buoyancy_n], [8.58, 56.5, 190.0], rtol=1e-12)
+    assert_allclose(t.air_gas_mass_kg, 1.225 * 19.0, rtol=1e-3)
+    assert_allclose(t.air_gas_inertia_kg_m2, pendulum.gas_rt_ratio() * t.i_zz_g, rtol=1e-14)
+    lon = r2.longitudinal_derivatives("A")
+    t4 = L.table_iv()["planform_A"]
+    assert_allclose([lon.cl_alpha, lon.cl_alpha_tail, lon.l_t_over_c],
+                    [L.published_polynomials().slopes(0.0)[0], t4["CL_alpha_T"],
+                     -t4["Cm_alpha_T"] / t4["CL_alpha_T"]], rtol=1e-14)
+    with pytest.raises(ValueError):
+        r2.longitudinal_derivatives("D")
+
+
+def test_diagnostics_fin_sensitivity_and_yaw_table(hull):
+    sens = r2diag.fin_sensitivity(*hull, 1.225, 5.5, 1.4, 1.2, 23.9, 3.56, 76.5)
+    assert len(sens) == 8
+    a = L.lateral_apparent_mass(*hull, 1.225, 5.5, 1.4)
+    assert_allclose(sens.loc["assumed (scorecard)", "m_y,a (kg)"], a.m_y_a_kg, rtol=1e-14)
+    assert_allclose(sens.loc["hull spheroid only (no fins)", "I_yy,a (kg m²)"], a.hull_i_yy_kg_m2, rtol=1e-14)
+    tab = r2diag.yaw_error_table(L.YawTruth(), [0.0, 9.24], {"tests": L.Scatter()}, 300, 0)
+    assert list(tab.index) == list(r2diag.YAW_LABELS.values())
+    assert tab[("l_S = 9.24 m", "tests")]["I_zz,s"] > tab[("l_S = 0.0 m", "tests")]["I_zz,s"]
+
+
+def test_diagnostics_chamber_density_tables():
+    r = pendulum.gas_rt_ratio()
+    inc_air, inc_he = pendulum.roll_inertia_increments(1.58, 0.24, r)
+    rho = {"air-filled": np.linspace(0.0016, 1.26, 6), "helium-filled": np.array([0.012, 1.26])}
+    inc = {"air-filled": inc_air, "helium-filled": inc_he}
+    rng = np.random.default_rng(0)
+    draws = {k: chamber_density.draw_density_tests(rho[k], 7.31, inc[k], 1.225, 1e-6, rng) for k in rho}
+    tab = r2diag.roll_density_table(draws, inc, 7.31, 1.225, r, 1.58, 0.24)
+    assert_allclose(tab["from this synthetic draw"], tab["Table III input"], rtol=1e-3)
+    designs = r2diag.roll_density_designs({"spread": rho["air-filled"]}, rho["helium-filled"], 7.31, inc_air, inc_he,
+                                          1.225, 0.01, 500, 0, r, 1.58, 0.24)
+    assert designs.loc["spread", "tests"] == 6 and designs.loc["spread", "I_xx,g"] > designs.loc["spread", "I_xx,a"]
+    tests = [("air, short", 0.0, True, rho["air-filled"]), ("helium, long", 9.24, False, rho["air-filled"])]
+    cp_draw, cp = r2diag.compound_density_campaign(L.YawTruth(), tests, 1.225, 0.01, 300, 0, np.random.default_rng(1))
+    assert list(cp_draw) == ["air, short", "helium, long"]
+    ke = yaw_pendulum.knife_edge_inertias(L.YawTruth(), L.YawSetup(frame_length_m=9.24, air_inflated=False))
+    assert_allclose(cp.loc["helium, long", "I_Q,vac (kg m²)"], ke.vacuum_kg_m2, rtol=1e-14)

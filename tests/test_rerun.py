@@ -7,7 +7,7 @@ import json
 import nbformat
 import pytest
 
-from tbal import rerun
+from tbal.booktools import rerun
 
 PARAMETERS = """altitude_ft = 5000.0  # float altitude
 n_links = 3

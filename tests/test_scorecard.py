@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tbal import published, scorecard
+from tbal import comparison, published, scorecard
 from tbal.scorecard import Comparison
 
 
@@ -22,7 +22,7 @@ def test_rel_error_zero_published_and_nan():
 
 def test_wrong_row_is_reported_off(monkeypatch):
     scorecard.registered()  # load the real reproductions before isolating the registry
-    monkeypatch.setattr(scorecard, "_REGISTRY", dict(scorecard._REGISTRY))
+    monkeypatch.setattr(comparison, "REGISTRY", dict(comparison.REGISTRY))
 
     @scorecard.register("R9", "T1")
     def _wrong():

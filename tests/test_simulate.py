@@ -1,4 +1,4 @@
-"""Tests of tbal.simulate: gust inputs, R3's release set-up, and the nonlinear
+"""Tests of tbal.tethered.simulation (was tbal.simulate): gust inputs, R3's release set-up, and the nonlinear
 simulation against the linear models of tbal.tethered."""
 
 import numpy as np
@@ -6,7 +6,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from tbal import flighttest as ft
-from tbal import simulate as sim
+from tbal.tethered import simulation as sim
 from tbal import tethered as td
 from tbal.tethered import flight_test_system
 
@@ -269,3 +269,28 @@ def test_r3_run3_release_with_side_gust(run3):
     assert_allclose(free.right_ft[0], 150.0, atol=1e-6)
     assert held.right_ft[-1] > free.right_ft[-1] + 10.0
     assert "side gust" in held.label
+
+
+def test_simulate_alias_and_modules():
+    """tbal.simulate is tbal.tethered.simulation's API; R3's cases read published values only in cases."""
+    from tbal import simulate as old
+    from tbal.tethered import cases, integrator
+
+    assert old is sim and old.__name__ == "tbal.tethered.simulation"
+    assert sim.r3_run5_release is cases.r3_run5_release
+    assert "published" not in vars(integrator)
+
+
+def test_flighttest_diagnostics():
+    from tbal.diagnostics import r3_flighttest as diag
+
+    t = np.arange(0.0, 300.0, 0.5)
+    y = np.where(t < 200.0, 2.0, 3.0) * np.sin(t)
+    fake = sim.Simulation(system=None, t_s=t, q=np.zeros((t.size, 9)), qdot=np.zeros((t.size, 9)),
+                          q_equilibrium=np.zeros(9), confluence_ft=np.stack([0 * t, y, 0 * t], axis=1),
+                          confluence_equilibrium_ft=np.zeros(3))
+    last, change = diag.window_ptp_change(fake, 100.0)
+    assert_allclose(last, 6.0, rtol=1e-3)
+    assert_allclose(change, 50.0, rtol=1e-2)
+    summary = diag.first_modes_summary(3)
+    assert summary.shape == (3, 2) and (summary["damping ratio"] > 0).all()

@@ -140,3 +140,44 @@ def test_public_api_documented(module):
         missing = [p for p in params if p not in documented]
         assert not missing, f"{fn.__qualname__}: undocumented {missing}"
         assert doc["Returns"] or fn.__name__.startswith("__"), f"{fn.__qualname__}: no Returns"
+
+
+# --------------------------------------------------------------------------- split modules
+def test_sizing_reexports_systems_and_rules():
+    from tbal import balloon_systems, sizing_rules
+
+    for mod in (balloon_systems, sizing_rules):
+        for name in mod.__all__:
+            if name in sizing.__all__:
+                assert getattr(sizing, name) is getattr(mod, name)
+
+
+def test_sized_tether_amgal_and_nolaro():
+    import numpy as np
+    from numpy.testing import assert_allclose
+
+    from tbal import sizing_rules, tethers
+
+    sizes = tethers.amgal_sizes()
+    bs = sizes["breaking_strength_lb"].to_numpy()
+    # a requirement just below a listed size picks that size; beyond the largest: inf
+    strength, dia, wt = sizing_rules.sized_tether("amgal", np.array([bs[2] - 1.0, 10 * bs[-1]]), 0.0)
+    assert_allclose(strength[0], bs[2], rtol=0)
+    assert_allclose(wt[0], sizes["weight_lb_per_kft"].to_numpy()[2] / 1000.0, rtol=1e-12)
+    assert np.isinf(strength[1]) and np.isinf(dia[1]) and np.isinf(wt[1])
+    # NOLARO: exactly the required strength, with the Table IX construction
+    strength, dia, wt = sizing_rules.sized_tether("nolaro", np.array([3813.0]), 0.0)
+    t = tethers.nolaro(3813.0)
+    assert_allclose((strength[0], dia[0], wt[0]), (3813.0, t.diameter_ft, t.weight_lb_per_ft),
+                    rtol=1e-9)
+
+
+def test_design_rules_checks():
+    from tbal import sizing_rules
+
+    assert sizing_rules.tether_kind_checked("amgal") == "amgal"
+    with pytest.raises(ValueError, match="tether_kind"):
+        sizing_rules.tether_kind_checked("hemp")
+    assert sizing_rules.design_inputs(10_000, 1000, 0.05) == (10_000.0, 1000.0, 0.05)
+    with pytest.raises(ValueError, match="payload_lb"):
+        sizing_rules.design_inputs(10_000, -1, 0.0)

@@ -7,7 +7,6 @@ import pytest
 from numpy.testing import assert_allclose
 
 from tbal import published
-from tbal import tethered_dynamics as td
 from tbal.tethered import (FAIR_SITE_ALTITUDE_FT, TetheredBalloon, coordinate_names,
                            equilibrium, flight_test_system, generalized_accelerations,
                            generalized_forces, index, label_mode, lateral, linearize,
@@ -16,9 +15,13 @@ from tbal.tethered import (FAIR_SITE_ALTITUDE_FT, TetheredBalloon, coordinate_na
                            state_derivative)
 from tbal.tethered import (confluence_offset_ne, lateral_lag_deg, pilot_reading_wind,
                            wind_from_deg, wind_toward_deg, wind_vector_ne)
-from tbal.tethered_dynamics import _Kin
+from tbal.tethered.constants import equation_constants
+from tbal.tethered.equations import MotionLoads, evaluate
+from tbal.tethered.system import CoefficientTable
 from tbal.units import DEG, G0_FPS2
 from tbal.wind import TabulatedWind
+
+from oracles import tethered_reference as oracle   # tests/ is on sys.path (rootdir conftest)
 
 
 @pytest.fixture(scope="module")
@@ -189,8 +192,8 @@ def test_mass_matrix_is_kinetic_energy(run3):
     ke += 0.5 * sys_.payload_slug * v_nodes[-1] @ v_nodes[-1]
     v_d = (pp["dynamic_centre"] - pm["dynamic_centre"]) / (2 * h)
     ke += 0.5 * sys_.mass_slug * v_d @ v_d
-    rp, rm = _Kin(sys_, (q + h * qd)[None]).rot[0], _Kin(sys_, (q - h * qd)[None]).rot[0]
-    r0 = _Kin(sys_, q[None]).rot[0]
+    rp, rm = oracle.rotation(sys_, q + h * qd), oracle.rotation(sys_, q - h * qd)
+    r0 = oracle.rotation(sys_, q)
     w = r0.T @ (rp - rm) / (2 * h)                        # [ω]× in body axes
     omega = np.array([w[2, 1], w[0, 2], w[1, 0]])
     inertia = np.diag([sys_.inertia_roll_slugft2, sys_.inertia_pitch_slugft2,
@@ -243,24 +246,24 @@ def test_compiled_model_matches_reference(run, n_links, variant):
     q = eq.q + rng.normal(0.0, 0.05, (6, n))
     qd = rng.normal(0.0, 0.05, (6, n))
     for gust, pull in ((None, None), (_gust, _pull)):
-        ref = td._reference_accelerations(sys_, q, qd, 2.3, gust, pull)
+        ref = oracle.reference_accelerations(sys_, q, qd, 2.3, gust, pull)
         scale = np.max(np.abs(ref), axis=1, keepdims=True)
         assert_allclose(generalized_accelerations(sys_, q, qd, 2.3, gust, pull) / scale,
                         ref / scale, rtol=0, atol=1e-10)
         single = np.array([state_derivative(sys_, 2.3, np.concatenate([a, b]), gust, pull)[n:]
                            for a, b in zip(q, qd)])
         assert_allclose(single / scale, ref / scale, rtol=0, atol=1e-10)
-        f_ref = td._reference_forces(sys_, q, qd, 2.3, gust, pull, datum_ft=0.0)
+        f_ref = oracle.reference_forces(sys_, q, qd, 2.3, gust, pull, datum_ft=0.0)
         assert_allclose(generalized_forces(sys_, q, qd, 2.3, gust, pull, datum_ft=0.0), f_ref,
                         rtol=0, atol=1e-10 * np.max(np.abs(f_ref)))
-    m_ref = td._reference_mass_matrix(sys_, q)
+    m_ref = oracle.reference_mass_matrix(sys_, q)
     assert_allclose(mass_matrix(sys_, q), m_ref, rtol=0, atol=1e-12 * np.max(np.abs(m_ref)))
 
 
 def test_compiled_constants_cached_per_system(run3):
-    assert run3._compiled is run3._compiled
+    assert equation_constants(run3) is equation_constants(run3)
     other = run3.with_(payload_slug=2.0 * run3.payload_slug)
-    assert other._compiled is not run3._compiled
+    assert equation_constants(other) is not equation_constants(run3)
     assert other == run3.with_(payload_slug=2.0 * run3.payload_slug)   # the cache is no field
 
 
@@ -505,3 +508,152 @@ def test_public_api_documented():
         documented = {n.strip() for p in doc["Parameters"] for n in p.name.split(",")}
         wanted = set(inspect.signature(obj).parameters) - {"self"}
         assert wanted <= documented, f"{name}: undocumented {wanted - documented}"
+
+
+# ---------------------------------------------------------------- the equations' public contract
+def test_evaluate_loads_match_reference(run3):
+    """evaluate(): forces, tensions, aero force and air data equal the term-by-term oracle."""
+    eq = run3.equilibrium()
+    q = eq.q.copy()
+    q[0] += 0.01
+    loads = evaluate(run3, q, np.zeros_like(q))
+    ref = oracle.reference_loads(run3, q)
+    assert isinstance(loads, MotionLoads) and loads.accelerations is None
+    assert_allclose(loads.link_force_lb, ref["link_force"], rtol=1e-12, atol=1e-9)
+    # lateral components are zero up to rounding (1e-14 lb): absolute tolerance
+    assert_allclose(loads.top_force_lb, ref["top_force"], rtol=1e-12, atol=1e-9)
+    assert_allclose(loads.aero_force_lb, ref["aero_force"], rtol=1e-12, atol=1e-9)
+    assert_allclose(loads.tension_lb, ref["tension"], rtol=1e-12)
+    assert_allclose(loads.dynamic_pressure_psf, ref["qbar"], rtol=1e-12)
+    assert_allclose(loads.airspeed_fps, ref["speed"], rtol=1e-12)
+    assert_allclose(loads.generalized_forces,
+                    oracle.reference_forces(run3, q, np.zeros_like(q)), rtol=0, atol=1e-9)
+
+
+def test_evaluate_batch_and_accelerations(run3):
+    eq = run3.equilibrium()
+    rng = np.random.default_rng(5)
+    q = eq.q + rng.normal(0.0, 0.02, (4, eq.q.size))
+    qd = rng.normal(0.0, 0.02, (4, eq.q.size))
+    loads = evaluate(run3, q, qd, accelerations=True)
+    assert loads.tension_lb.shape == (4, run3.n_links + 1)
+    assert loads.aero_moment_ftlb.shape == (4, 3)
+    assert_allclose(loads.accelerations, generalized_accelerations(run3, q, qd), rtol=1e-12)
+    one = evaluate(run3, q[1], qd[1])
+    assert_allclose(one.aero_moment_ftlb, loads.aero_moment_ftlb[1], rtol=1e-12, atol=1e-9)
+    assert_allclose(one.alpha_rad, loads.alpha_rad[1], rtol=1e-12)
+
+
+def test_equilibrium_tensions_match_reference(run3):
+    eq = run3.equilibrium()
+    ref = oracle.reference_loads(run3, eq.q)
+    assert_allclose(eq.tension_lb, ref["tension"], rtol=1e-12)
+    assert_allclose(eq.node_downwind_ft, ref["nodes"][:, 0], rtol=1e-12)
+    assert_allclose(eq.dynamic_pressure_psf, ref["qbar"], rtol=1e-12)
+
+
+def test_column_batch_takes_the_single_state_path(run3):
+    """solve_ivp's vectorized methods pass (n, 1) columns: same result as a 1-D state."""
+    eq = run3.equilibrium()
+    qd = np.full(eq.q.size, 0.01)
+    assert_allclose(generalized_accelerations(run3, eq.q[None], qd[None])[0],
+                    generalized_accelerations(run3, eq.q, qd), rtol=1e-13, atol=1e-15)
+
+
+def test_coefficient_table_one_interpolator():
+    t = CoefficientTable((0.0, 10.0, 20.0), ((0.0, 1.0, 3.0), (1.0, 1.0, 1.0), (0.0, -1.0, -2.0)))
+    assert_allclose(t(5.0), (0.5, 1.0, -0.5))
+    assert_allclose(t(np.array([5.0, 25.0, -10.0])), [[0.5, 4.0, -1.0], [1, 1, 1], [-0.5, -2.5, 1.0]])
+    assert_allclose(t.slopes(10.0, side="left"), [0.1, 0.0, -0.1])
+    assert_allclose(t.slopes(10.0, side="right"), [0.2, 0.0, -0.1])
+    assert t(10.0) == pytest.approx(t(10.0, side="right"))
+    with pytest.raises(ValueError, match="increasing"):
+        CoefficientTable((0.0, 0.0), ((0, 0), (0, 0), (0, 0)))
+
+
+def test_system_derived_cache_and_free_lift(run3):
+    calls = []
+    assert run3.derived("x-test", lambda s: calls.append(1) or 42) == 42
+    assert run3.derived("x-test", lambda s: calls.append(1) or 0) == 42
+    assert calls == [1]
+    assert_allclose(run3.free_lift_lb, run3.gross_lift_lb - run3.balloon_weight_lb
+                    - run3.payload_weight_lb - run3.tether_weight_lb)
+
+
+def test_munk_stiffness_changes_only_pitch_stiffness():
+    from tbal.tethered.linear import with_munk_stiffness
+
+    case = printout_case("IX")
+    lon = case.longitudinal()
+    m = with_munk_stiffness(lon, case)
+    eq = lon.equilibrium
+    d = m.gamma - lon.gamma
+    expected = -eq.wind_fps ** 2 * (case.added_mass_vertical_slug - case.added_mass_axial_slug) * np.cos(2 * eq.theta_rad)
+    assert_allclose(d[0, 0], expected, rtol=1e-12)
+    d[0, 0] = 0.0
+    assert not d.any()
+    assert m.first_modes()["natural_frequency"].iloc[1] != lon.first_modes()["natural_frequency"].iloc[1]
+    with pytest.raises(ValueError, match="longitudinal"):
+        with_munk_stiffness(printout_case("VIII").lateral(), case)
+
+
+def test_relative_wind_turn():
+    from tbal.tethered.winds import relative_wind_turn_deg
+
+    assert_allclose(relative_wind_turn_deg(3.0, 3.0), 45.0)
+    with pytest.raises(ValueError, match="steady_fps"):
+        relative_wind_turn_deg(3.0, 0.0)
+
+
+def test_layout_has_no_cycles_and_no_published_in_physics():
+    """The system module imports none of the modules built on it; only cases reads published."""
+    import ast
+    import pathlib
+
+    import tbal.tethered as pkg
+
+    root = pathlib.Path(pkg.__file__).parent
+    deps = {}
+    for p in root.glob("*.py"):
+        tree = ast.parse(p.read_text(encoding="utf-8"))
+        deps[p.stem] = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 1}
+        reads = any(isinstance(n, ast.ImportFrom) and n.level == 2 and any(a.name == "published" for a in n.names)
+                    for n in ast.walk(tree))
+        assert reads == (p.stem == "cases"), p.stem
+    assert deps["system"] == set()
+
+    def reach(m, seen):
+        for d in deps.get(m, ()):
+            assert d != "__init__"
+            if d not in seen:
+                seen.add(d)
+                reach(d, seen)
+        return seen
+
+    for m in deps:
+        assert m not in reach(m, set()), f"import cycle through {m}"
+
+
+def test_diagnostics_tables():
+    from tbal import scorecard
+    from tbal.diagnostics import r3_stability as diag
+    from tbal.tethered import link_convergence
+
+    case = printout_case("IX")
+    lon = case.longitudinal()
+    view = diag.modes_view(lon)
+    assert list(view.columns) == list(diag.MODE_COLUMNS.values()) and view.index[0] == "mode 1"
+    card = scorecard.scorecard("R3", "IX")
+    assert 0.0 <= diag.worst_error_pct(card, "natural_frequency") < 100.0
+    shapes = diag.shape_table(lon, "IX", ["gamma_1"], ["link1"])
+    assert {"|R3|", "|tbal|"} <= set(shapes.columns)
+    conv = link_convergence(case, (1, 3, 5), "longitudinal", n_modes=1)
+    assert diag.convergence_error_pct((conv,), 3, 1) >= 0.0
+    table = diag.lowest_modes_table({"a": (lon, printout_case("VIII").lateral())}, k=1)
+    assert table.shape[1] == 1 and ("lateral", "mode 1", "ζ") in table.index
+    units = diag.published_with_units("II")
+    assert units.columns[0] == "unit"
+    decoding = diag.printout_decoding(case)
+    assert decoding.loc["THEO", "tbal value"] == f"{case.equilibrium().theta_deg:.5g}"
+    summary = diag.case_summary(case)
+    assert_allclose(summary["free lift (lb)"], case.free_lift_lb)

@@ -67,3 +67,19 @@ def test_tabulated_wind_outside_range():
     w = wind.TabulatedWind([0.0, 100.0], [1.0, 2.0])
     with pytest.raises(ValueError, match=r"altitude_ft must lie in \[0, 100\]"):
         w(150.0)
+
+
+def test_linear_turn_direction():
+    # zero at the reference altitude, −turn at sea level, linear between
+    import numpy as np
+    import pytest
+    from numpy.testing import assert_allclose
+
+    from tbal import wind
+
+    f = wind.LinearTurn(np.radians(45.0), 5000.0)
+    assert_allclose(f(np.array([0.0, 2500.0, 5000.0])),
+                    np.radians([-45.0, -22.5, 0.0]), rtol=0, atol=1e-15)
+    assert_allclose(f(5000.0), 0.0, atol=1e-15)
+    with pytest.raises(ValueError, match="top_altitude_ft"):
+        wind.LinearTurn(0.5, 0.0)

@@ -1,8 +1,9 @@
-"""What only the book and chapter reruns use.
+"""What the book, chapter reruns and the command line's long sweeps use (front-end layer).
 
 * :mod:`tbal.booktools.tables` — the chapters' shared table helpers (side-by-side
   published/computed tables, gap summaries, scorecard views);
 * :mod:`tbal.booktools.rerun` — rerunning a chapter with new parameters (papermill);
+* :mod:`tbal.booktools.standalone` — a standalone HTML page of an executed chapter;
 * :mod:`tbal.booktools.progress` — progress bars only when interactive;
 * :mod:`tbal.booktools.sphinxext` — the small Sphinx extension of the book build.
 """

@@ -9,8 +9,12 @@ import numpy as np
 import pandas as pd
 
 from .. import cable, published, tethers
-from ..scorecard import Comparison, register
+from ..explanations import r1_cables as why
+from ..r1_inputs import table_xiii_case, table_xiv_systems, table_xiv_tether
+from ..comparison import Comparison, register
 
+# table_xiv_tether and table_xiv_systems are R1's printed inputs (tbal.r1_inputs),
+# re-exported here
 __all__ = [
     "r1_wind",
     "table_xiv_tether",
@@ -29,12 +33,9 @@ _IX = {
     "bundle_diameter_in": (0.02, ""),
     "diameter_in": (0.02, ""),
     "yarn_lb_per_kft": (0.03, ""),
-    "jacket_lb_per_kft": (0.06, "the printed jacket weights scatter by up to 5.5 % about "
-                          "K (D² − d²) G with K = 340.5 (their totals agree within 1 %)"),
+    "jacket_lb_per_kft": (0.06, why.IX_JACKET_SCATTER),
     "total_lb_per_kft": (0.03, ""),
 }
-_IX_5000 = ("the 5,000 lb row was figured with N = 14.5 instead of 5,000/334.5 = 14.95 "
-            "(see errata); its d, D and weights follow the slip")
 
 _XIV_TOL = {"x_ft": 0.03, "tension_lb": 0.02, "length_ft": 0.02, "phi_deg": 0.01,
             "tether_weight_lb": 0.01}
@@ -49,48 +50,6 @@ def r1_wind():
         :func:`tbal.cable.tabulated_operational_wind` with 1,000-ft spacing.
     """
     return cable.tabulated_operational_wind(spacing_ft=1000.0)
-
-
-def table_xiv_tether(system: str) -> tethers.Tether:
-    """The tether of one Table XIV system (its printed breaking strength, diameter and weight).
-
-    Parameters
-    ----------
-    system : str
-        Row key of Table XII/XIV, e.g. ``"bj_46k_nolaro"``.
-
-    Returns
-    -------
-    Tether
-    """
-    r = published.wide("R1", "XIV").loc[system]
-    kind = "NOLARO" if r["tether_nolaro"] == 1 else "Amgal-Monitor AA"
-    return tethers.Tether(f"{kind} {r['breaking_strength_lb']:,.0f} lb",
-                          float(r["breaking_strength_lb"]), float(r["diameter_ft"]),
-                          float(r["weight_lb_per_ft"]))
-
-
-def table_xiv_systems() -> pd.DataFrame:
-    """The eight Table XIV cases: altitude and operational L_N and D from Table XII.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index system key; columns ``altitude_ft, lift_lb, drag_lb, diameter_ft,
-        weight_lb_per_ft, breaking_strength_lb, tether_nolaro``.
-    """
-    xii = published.wide("R1", "XII")
-    xiv = published.wide("R1", "XIV")
-    systems = [s for s in xii.index if s in xiv.index]
-    return pd.DataFrame({
-        "altitude_ft": xii.loc[systems, "altitude_ft"],
-        "lift_lb": xii.loc[systems, "total_lift_operational_lb"],
-        "drag_lb": xii.loc[systems, "drag_operational_lb"],
-        "diameter_ft": xiv.loc[systems, "diameter_ft"],
-        "weight_lb_per_ft": xiv.loc[systems, "weight_lb_per_ft"],
-        "breaking_strength_lb": xiv.loc[systems, "breaking_strength_lb"],
-        "tether_nolaro": xiv.loc[systems, "tether_nolaro"],
-    })
 
 
 @lru_cache(maxsize=4)
@@ -108,12 +67,9 @@ def table_xiii_solution(step_ft: float = 200.0, tabulated_wind: bool = True) -> 
     -------
     CableSolution
     """
-    inp = published.wide("R1", "XIII").loc["inputs"]
-    t = tethers.Tether("NOLARO 3,813 lb", float(inp["breaking_strength_lb"]),
-                       float(inp["diameter_ft"]), float(inp["weight_lb_per_ft"]))
-    return cable.solve(t, float(inp["top_altitude_ft"]), float(inp["lift_lb"]),
-                       float(inp["drag_lb"]), wind_fps=r1_wind() if tabulated_wind else None,
-                       step_ft=step_ft)
+    c = table_xiii_case()
+    return cable.solve(c.tether, c.top_altitude_ft, c.lift_lb, c.drag_lb,
+                       wind_fps=r1_wind() if tabulated_wind else None, step_ft=step_ft)
 
 
 @lru_cache(maxsize=8)
@@ -200,10 +156,10 @@ def error_study(n_steps: tuple[int, ...] = (25, 50, 100, 200, 240, 500, 1000)) -
         ``tension_error_pct`` (against the reference tension at the same
         altitude), ``length_error_pct, downwind_error_pct`` (at the ground).
     """
-    inp = published.wide("R1", "XIII").loc["inputs"]
-    t = tethers.Tether("NOLARO", float(inp["breaking_strength_lb"]), float(inp["diameter_ft"]),
-                       float(inp["weight_lb_per_ft"]))
-    top, lift, drag = float(inp["top_altitude_ft"]), float(inp["lift_lb"]), float(inp["drag_lb"])
+    c = table_xiii_case()
+    t = tethers.Tether("NOLARO", c.tether.breaking_strength_lb, c.tether.diameter_ft,
+                       c.tether.weight_lb_per_ft)
+    top, lift, drag = c.top_altitude_ft, c.lift_lb, c.drag_lb
     n = np.asarray(n_steps, dtype=float)
     if np.any(6000 % n != 0):
         raise ValueError(f"n_steps must divide 6000, got {n_steps!r}")
@@ -282,10 +238,9 @@ def table_viii() -> list[Comparison]:
                                d, "in", 0.005))
         w = tethers.nolaro_weight_lb_per_kft(r["strands"], r["jacket_thickness_in"])
         err = abs(w / r["weight_lb_per_kft"] - 1.0)
-        why = ("commercial line: the catalogue weight departs from the Table IX yarn and "
-               "jacket constants (nominal jacket thickness)") if err > 0.02 else ""
+        why_w = why.VIII_COMMERCIAL_LINE if err > 0.02 else ""
         rows.append(Comparison("R1", "VIII", f"{key} weight", r["weight_lb_per_kft"], w,
-                               "lb/1000 ft", 0.10, why))
+                               "lb/1000 ft", 0.10, why_w))
     return rows
 
 
@@ -295,13 +250,14 @@ def table_ix() -> list[Comparison]:
     rows = []
     for r in published.table("R1", "IX").itertuples():
         got = float(tethers.nolaro_construction(float(r.row))[r.column].iloc[0])
-        tol, why = _IX[r.column]
+        tol, expl = _IX[r.column]
         rel = abs(got / r.value - 1.0)
         if r.row == "5000" and r.column != "yarns" and rel > 0.005:
-            why = _IX_5000
+            expl = why.IX_5000_SLIP
         elif rel <= 0.02:
-            why = ""
-        rows.append(Comparison("R1", "IX", f"{r.row} lb {r.column}", r.value, got, r.unit, tol, why))
+            expl = ""
+        rows.append(Comparison("R1", "IX", f"{r.row} lb {r.column}", r.value, got, r.unit, tol,
+                               expl))
     return rows
 
 
@@ -336,18 +292,14 @@ def table_xiv() -> list[Comparison]:
             if np.isnan(pub) or pub == 0.0:
                 continue
             got = getattr(r, f"{col}_computed")
-            why = ""
+            expl = ""
             if abs(got / pub - 1.0) > 0.02:
-                why = ("x runs 1-2 % above the printout at every altitude of the 10,000 and "
-                       "20,000 ft systems; the printout's own wind between its 1,000-ft points "
-                       "above 5,000 ft and its step are not given")
+                expl = why.XIV_DOWNWIND
             if r.system == "bj_60k_nolaro" and col == "tension_lb":
-                why = ("with normal drag only T = T_top − w Δh: 2,287 − 0.056 × Δh gives "
-                       "2,007 and 1,727 lb, the printout 2,036 and 1,761 — its tensions imply "
-                       "a top tension about 27 lb above Table XII's 2,287 lb")
+                expl = why.XIV_BJ60_TENSION
             rows.append(Comparison("R1", "XIV", f"{r.system} {alt} {col}", pub, got,
                                    {"x_ft": "ft", "phi_deg": "deg", "tension_lb": "lb",
-                                    "length_ft": "ft", "tether_weight_lb": "lb"}[col], tol, why))
+                                    "length_ft": "ft", "tether_weight_lb": "lb"}[col], tol, expl))
     for s in xiv.index:
         if "@" in s or xiv.loc[s, "tether_nolaro"] != 1:
             continue
@@ -355,9 +307,8 @@ def table_xiv() -> list[Comparison]:
         for col, got, unit in (("diameter_ft", t.diameter_ft, "ft"),
                                ("weight_lb_per_ft", t.weight_lb_per_ft, "lb/ft")):
             pub = float(xiv.loc[s, col])
-            why = ("the report's tethers follow its Figs 35/36 curves, up to 2 % (diameter) "
-                   "and 3 % (weight) from the Table IX formulas") if abs(got / pub - 1) > 0.02 else ""
-            rows.append(Comparison("R1", "XIV", f"{s} NOLARO {col}", pub, got, unit, 0.035, why))
+            expl = why.XIV_NOLARO_CURVES if abs(got / pub - 1) > 0.02 else ""
+            rows.append(Comparison("R1", "XIV", f"{s} NOLARO {col}", pub, got, unit, 0.035, expl))
     return rows
 
 
@@ -370,15 +321,10 @@ def cable_text() -> list[Comparison]:
     rows = [
         Comparison("R1", "cable_text", "position error at L/2, ds/L = 1/200 (catenary)",
                    text.loc["app_i_error", "position_error_half_length_pct"],
-                   float(cat["position_error_pct"]), "%", 1.0,
-                   "R1's figure is a bound from its own test case; the scheme as printed is "
-                   "first order and 50x more accurate here (0.07 % against the converged "
-                   "solution in the operational wind)"),
+                   float(cat["position_error_pct"]), "%", 1.0, why.TEXT_POSITION_ERROR),
         Comparison("R1", "cable_text", "tension error at L/2, ds/L = 1/200 (catenary)",
                    text.loc["app_i_error", "tension_error_half_length_pct"],
-                   float(cat["tension_error_pct"]), "%", 1.0,
-                   "with no wind the scheme's node tensions are exact; against the converged "
-                   "solution in the operational wind the error is 0.02 %"),
+                   float(cat["tension_error_pct"]), "%", 1.0, why.TEXT_TENSION_ERROR),
     ]
     cd = cd_study(float(text.loc["cd_study", "cd_alternative"]))
     mid_len = 0.5 * (text.loc["cd_study", "tether_out_increase_min_pct"]
@@ -388,11 +334,9 @@ def cable_text() -> list[Comparison]:
     rows += [
         Comparison("R1", "cable_text", "C_D 1.5 vs 1.1: more tether out (mean of six systems)",
                    mid_len, float(cd["length_increase_pct"].mean()), "%", 3.0,
-                   "R1's 1-2 % is below what its own Table XIV implies: the cable supplies "
-                   "30-59 % of the ground horizontal tension, so 36 % more cable drag moves "
-                   "the cable much further"),
+                   why.TEXT_CD_LENGTH),
         Comparison("R1", "cable_text", "C_D 1.5 vs 1.1: more downwind displacement (mean)",
                    mid_x, float(cd["downwind_increase_pct"].mean()), "%", 3.0,
-                   "as above: 9-27 % by system (the heavy, thin Amgal ropes least)"),
+                   why.TEXT_CD_DOWNWIND),
     ]
     return rows

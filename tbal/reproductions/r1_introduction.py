@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 from .. import atmosphere, published, wind
-from ..scorecard import Comparison, register
+from ..comparison import Comparison, register
+
+__all__: list[str] = []  # registered rows only (tbal.scorecard runs them)
 
 _TABLE_I = {
     "density": (lambda h: atmosphere.density(h), "slug/ft³", 0.005),

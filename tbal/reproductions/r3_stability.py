@@ -6,7 +6,10 @@ import numpy as np
 import pandas as pd
 
 from .. import published
-from ..scorecard import Comparison, register
+from ..comparison import Comparison, register
+from ..diagnostics.r3_stability import (  # noqa: F401  (re-exported: importable from here as before)
+    mode_comparison, polynomial_comparison, printed_modes, printout_model,
+)
 from ..tethered import LinearModel, nearest_mode, printout_case
 
 __all__ = ["printed_modes", "mode_comparison", "polynomial_comparison"]
@@ -18,91 +21,6 @@ _WHY_ROLL = ("roll-mode damping depends on the side-force arm in R3's roll equat
              "as the printout implies; the body arm RKA gives 38 % less) and on the sign of IXZB")
 _WHY_ZETA = ("damping comes from terms R3 does not print exactly (which point's velocity sets α, "
              "q̄ and β; link drag at the midpoint); those choices move ζ by several per cent")
-
-
-def printed_modes(table: str) -> pd.DataFrame:
-    """R3's printed roots and mode shapes of one printout, one row per mode.
-
-    Parameters
-    ----------
-    table : str
-        ``"VIII"`` or ``"IX"``.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index ``mode k``; the printed columns (missing ones NaN).
-    """
-    w = published.wide("R3", table)
-    return w[w.index.str.startswith("mode ")].dropna(axis=1, how="all")
-
-
-def _model(table: str) -> LinearModel:
-    sys_ = printout_case(table)
-    return sys_.lateral() if table == "VIII" else sys_.longitudinal()
-
-
-def mode_comparison(table: str, model: LinearModel | None = None) -> pd.DataFrame:
-    """Printed roots next to the model's nearest ones.
-
-    Parameters
-    ----------
-    table : str
-        ``"VIII"`` or ``"IX"``.
-    model : LinearModel, optional
-        Default: the printout case's model.
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per printed mode: printed and computed natural frequency,
-        damping ratio and damped frequency, and the computed label.
-    """
-    model = _model(table) if model is None else model
-    modes = model.modes()
-    rows = []
-    for name, r in printed_modes(table).iterrows():
-        if np.isnan(r.get("natural_frequency", np.nan)):
-            continue
-        real = r["imag"] == 0
-        c = nearest_mode(modes, r["natural_frequency"], bool(real))
-        rows.append({"mode": name, "wn printed": r["natural_frequency"],
-                     "wn computed": c["natural_frequency"],
-                     "zeta printed": r["damping_ratio"], "zeta computed": c["damping_ratio"],
-                     "wd printed": r["damped_frequency"], "wd computed": c["damped_frequency"],
-                     "label": c["label"]})
-    return pd.DataFrame(rows).set_index("mode")
-
-
-def polynomial_comparison(table: str, model: LinearModel | None = None) -> pd.DataFrame:
-    """Characteristic-polynomial coefficients, printed and computed, on a common scale.
-
-    The computed coefficients are scaled by the geometric mean of the printed/
-    computed ratios (R3's normalization of the determinant is unknown).
-
-    Parameters
-    ----------
-    table : str
-        ``"VIII"`` or ``"IX"``.
-    model : LinearModel, optional
-        Default: the printout case's model.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index ``s^k``; columns ``printed``, ``computed`` (scaled), ``ratio``.
-    """
-    model = _model(table) if model is None else model
-    pub = published.table("R3", table)
-    pub = pub[pub["row"] == "polynomial"]
-    k = [int(c.split("^")[1]) for c in pub["column"]]
-    comp = model.characteristic_polynomial()[k]
-    ratio = pub["value"].to_numpy() / comp
-    scale = float(np.exp(np.mean(np.log(np.abs(ratio)))))
-    df = pd.DataFrame({"printed": pub["value"].to_numpy(), "computed": comp * scale},
-                      index=[f"s^{i}" for i in k])
-    df["ratio"] = df["computed"] / df["printed"]
-    return df
 
 
 def _root_rows(table: str, model: LinearModel) -> list[Comparison]:
@@ -193,7 +111,7 @@ def _equilibrium_rows(table: str) -> list[Comparison]:
 @register("R3", "IX")
 def table_ix() -> list[Comparison]:
     """R3 Table IX: run-3 longitudinal equilibrium, roots, polynomial and mode shapes."""
-    model = _model("IX")
+    model = printout_model("IX")
     rows = _equilibrium_rows("IX")
     rows.append(Comparison("R3", "IX", "dynamic pressure DYPRB",
                            published.value("R3", "IX", "equilibrium", "DYPRB"),
@@ -208,7 +126,7 @@ def table_ix() -> list[Comparison]:
 @register("R3", "VIII")
 def table_viii() -> list[Comparison]:
     """R3 Table VIII: run-3 lateral roots, polynomial and mode shapes (printout's q̄ = 0.041)."""
-    model = _model("VIII")
+    model = printout_model("VIII")
     rows = _equilibrium_rows("VIII")
     rows.append(Comparison("R3", "VIII", "dynamic pressure DYPRB (lateral program)",
                            published.value("R3", "VIII", "equilibrium", "DYPRB"),

@@ -2,20 +2,18 @@
 
 from __future__ import annotations
 
-from .. import highalt, published
-from ..scorecard import Comparison, register
+from .. import published
+from ..explanations.r4_highalt import K0_AIR, K0_HELIUM, MODE_2_FREQUENCY
+from ..highalt import lacate
+from ..comparison import Comparison, register
 
-_K0_HELIUM = (
-    "eq. 6 with helium's ratio of specific heats 5/3 and the 1962-atmosphere pressure at "
-    "rho_a gives 0.160 lb/ft; R4's 0.12 follows with the ratio for air, 1.4 (next row)"
-)
-_K0_AIR = "R4 prints two figures (0.12 ± 0.005, i.e. ± 4 %); P0 is not printed in R4"
+__all__ = ["table_1_derived", "table_2_modes"]
 
 
 @register("R4", "1")
 def table_1_derived() -> list[Comparison]:
     """R4 Table 1: the properties R4 derived from the others (D, m0*, I11*, K(0))."""
-    s = highalt.lacate()
+    s = lacate()
     pub = lambda row: published.value("R4", "1", row, "us")  # noqa: E731
     omega_2 = s.modes(1).frequencies[1]
     rows = [
@@ -26,9 +24,9 @@ def table_1_derived() -> list[Comparison]:
         Comparison("R4", "1", "I11* from eq. 9 at the balloon pendulation frequency",
                    pub("I11_star"), s.apparent_spin_inertia(omega_2), "slug·ft²", 0.01),
         Comparison("R4", "1", "K(0) from eq. 6, γ = 5/3 (helium)", pub("K0"),
-                   s.buoyancy_spring(), "lb/ft", 0.40, _K0_HELIUM),
+                   s.buoyancy_spring(), "lb/ft", 0.40, K0_HELIUM),
         Comparison("R4", "1", "K(0) from eq. 6, γ = 1.4", pub("K0"),
-                   s.replace(gamma_h=1.4).buoyancy_spring(), "lb/ft", 0.05, _K0_AIR),
+                   s.replace(gamma_h=1.4).buoyancy_spring(), "lb/ft", 0.05, K0_AIR),
     ]
     return rows
 
@@ -36,15 +34,14 @@ def table_1_derived() -> list[Comparison]:
 @register("R4", "2")
 def table_2_modes() -> list[Comparison]:
     """R4 Table 2: natural frequencies, periods and eigenvectors of the pendulation plane."""
-    res = highalt.lacate().modal_analysis(1)
+    res = lacate().modal_analysis(1)
     rows = []
     for r in published.table("R4", "2").itertuples():
         mode = int(r.row)
         if r.column == "frequency":
             computed = res.loc[mode, "frequency_rad_s"]
             # two decimals printed: 0.14 stands for 0.135 .. 0.145 (± 3.6 %)
-            tol, why = (0.036, "printed to two decimals; 2π/46.1 s = 0.136 rad/s") \
-                if mode == 2 else (0.01, "")
+            tol, why = (0.036, MODE_2_FREQUENCY) if mode == 2 else (0.01, "")
             unit = "rad/s"
         elif r.column == "period":
             computed, tol, why, unit = res.loc[mode, "period_s"], 0.01, "", "s"

@@ -1,0 +1,220 @@
+"""Reference-data commands: ``atmosphere``, ``scorecard`` and ``cases``.
+
+``atmosphere`` tabulates the 1962 standard atmosphere, ``scorecard`` the
+published-versus-computed comparisons, ``cases`` the bundled input decks.
+numpy, pandas and the physics modules are imported only when a command runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import IO, TYPE_CHECKING, Sequence
+
+from .options import add_command
+from .output import emit, emit_sections
+
+if TYPE_CHECKING:  # pragma: no cover - annotations only
+    import numpy as np
+    import pandas as pd
+
+__all__ = ["add_commands", "add_atmosphere", "add_scorecard", "add_cases", "atmosphere_table"]
+
+
+# ----------------------------------------------------------------------------- cases
+
+
+def _cmd_cases(args: argparse.Namespace, out: IO[str]) -> int:
+    import pandas as pd
+
+    from .. import cases
+
+    if args.name:
+        out.write(cases.bundled_path(args.name).read_text(encoding="utf-8"))
+        return 0
+    rows = []
+    for name in cases.bundled():
+        c = cases.load(name)
+        rows.append((name, c.kind, c.source, c.description))
+    emit(pd.DataFrame(rows, columns=["case", "kind", "source", "description"]), args.format, out)
+    return 0
+
+
+def add_cases(sub: argparse._SubParsersAction) -> None:
+    """Add ``cases``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The top-level parser's subparsers.
+    """
+    p = add_command(
+        sub,
+        "cases",
+        "list the bundled input decks, or print one to copy and edit",
+        "tbal cases\n"
+        "tbal cases r4_lacate > my_balloon.toml    # then edit it and use --case my_balloon.toml",
+        _cmd_cases,
+    )
+    p.add_argument("name", nargs="?", help="a bundled deck to print")
+
+
+# ----------------------------------------------------------------------------- atmosphere
+
+
+def _altitudes(args: argparse.Namespace) -> np.ndarray:
+    import numpy as np
+
+    if args.altitude_ft:
+        return np.asarray(args.altitude_ft, dtype=float)
+    if args.step_ft <= 0:
+        raise ValueError(f"--step-ft must be > 0 ft, got {args.step_ft:g}")
+    if args.to_ft < args.from_ft:
+        raise ValueError(f"--to-ft ({args.to_ft:g}) must be >= --from-ft ({args.from_ft:g})")
+    n = int(np.floor((args.to_ft - args.from_ft) / args.step_ft + 1e-9)) + 1
+    return args.from_ft + args.step_ft * np.arange(n)
+
+
+def atmosphere_table(altitudes_ft: Sequence[float], purity: float = 1.0) -> pd.DataFrame:
+    """The 1962 standard atmosphere and helium lift at the given altitudes.
+
+    Parameters
+    ----------
+    altitudes_ft : sequence of float
+        Geometric altitudes, ft.
+    purity : float
+        Helium purity, fraction by volume in (0, 1].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``altitude_ft, temperature_K, pressure_lb_ft2, density_slug_ft3,
+        density_ratio, helium_lift_lb_ft3``.
+
+    Raises
+    ------
+    ValueError
+        If an altitude is outside the model's range or the purity outside (0, 1].
+    """
+    import numpy as np
+    import pandas as pd
+
+    from .. import atmosphere
+
+    h = np.asarray(altitudes_ft, dtype=float)
+    return pd.DataFrame(
+        {
+            "altitude_ft": h,
+            "temperature_K": atmosphere.temperature(h),
+            "pressure_lb_ft2": atmosphere.pressure(h),
+            "density_slug_ft3": atmosphere.density(h),
+            "density_ratio": atmosphere.density_ratio(h),
+            "helium_lift_lb_ft3": atmosphere.helium_unit_lift(h, purity),
+        }
+    )
+
+
+def _cmd_atmosphere(args: argparse.Namespace, out: IO[str]) -> int:
+    emit(atmosphere_table(_altitudes(args), args.purity), args.format, out)
+    return 0
+
+
+def add_atmosphere(sub: argparse._SubParsersAction) -> None:
+    """Add ``atmosphere``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The top-level parser's subparsers.
+    """
+    p = add_command(
+        sub,
+        "atmosphere",
+        "1962 U.S. Standard Atmosphere and helium unit lift at chosen altitudes",
+        "tbal atmosphere --altitude-ft 0 5000 10000 --purity 0.97\n"
+        "tbal atmosphere --from-ft 0 --to-ft 20000 --step-ft 1000 --format csv",
+        _cmd_atmosphere,
+    )
+    p.add_argument(
+        "--altitude-ft", type=float, nargs="+", metavar="H",
+        help="geometric altitudes, ft (overrides --from-ft/--to-ft/--step-ft)",
+    )
+    p.add_argument("--from-ft", type=float, default=0.0, help="first altitude of a sweep, ft")
+    p.add_argument("--to-ft", type=float, default=20000.0, help="last altitude of a sweep, ft")
+    p.add_argument("--step-ft", type=float, default=1000.0, help="altitude step of a sweep, ft")
+    p.add_argument(
+        "--purity", type=float, default=1.0, help="helium purity, volume fraction in (0, 1]"
+    )
+
+
+# ----------------------------------------------------------------------------- scorecard
+
+
+def _cmd_scorecard(args: argparse.Namespace, out: IO[str]) -> int:
+    from .. import scorecard
+
+    card = scorecard.scorecard(args.report, args.table)
+    counts = scorecard.summary(card)
+    shown = card if not args.outside else card[~card["within"]]
+    columns = ["report", "table", "item", "published", "computed", "unit",
+               "rel_error", "tolerance", "status", "within"]
+    if args.explanations:
+        columns.append("explanation")
+    rows = shown.loc[:, columns]
+    if args.format == "table":
+        rows = rows.assign(rel_error=(100 * rows["rel_error"]).round(3),
+                           tolerance=100 * rows["tolerance"])
+        rows = rows.rename(columns={"rel_error": "error_%", "tolerance": "tolerance_%"})
+    if args.summary_only:
+        emit(counts, args.format, out, index=True)
+    else:
+        emit_sections(
+            {"scorecard": rows, "status counts per report": counts.reset_index()},
+            args.format,
+            out,
+        )
+    outside = int((~card["within"]).sum())
+    if args.check and outside:
+        print(f"tbal scorecard: {outside} of {len(card)} rows outside tolerance", file=sys.stderr)
+        return 1
+    return 0
+
+
+def add_scorecard(sub: argparse._SubParsersAction) -> None:
+    """Add ``scorecard``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The top-level parser's subparsers.
+    """
+    p = add_command(
+        sub,
+        "scorecard",
+        "published vs computed numbers of every reproduced table, with status counts per report",
+        "tbal scorecard\n"
+        "tbal scorecard --report R1 --table I --format csv\n"
+        "tbal scorecard --summary-only --check",
+        _cmd_scorecard,
+    )
+    p.add_argument("--report", help="only this report, e.g. R1")
+    p.add_argument("--table", help="only this table id, e.g. I or XII")
+    p.add_argument("--outside", action="store_true", help="list only rows outside tolerance")
+    p.add_argument("--explanations", action="store_true", help="add the explanation column")
+    p.add_argument("--summary-only", action="store_true", help="print only the status counts")
+    p.add_argument(
+        "--check", action="store_true", help="exit with status 1 if any row is outside tolerance"
+    )
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Add ``atmosphere``, ``scorecard`` and ``cases`` (in that order).
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The top-level parser's subparsers.
+    """
+    add_atmosphere(sub)
+    add_scorecard(sub)
+    add_cases(sub)

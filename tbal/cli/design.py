@@ -1,0 +1,339 @@
+"""R1 design commands: ``system``, ``weight``, ``size`` and ``cable``.
+
+Each reads an ``r1_system`` deck (``--case``, e.g. ``r1_bj_46k_nolaro``) and/or
+flags for the same fields; flags win over the deck.  numpy, pandas and the
+physics modules are imported only when a command runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import IO, TYPE_CHECKING, Any
+
+from .options import add_case_options, add_command, case_from_args
+from .output import emit, emit_sections
+
+if TYPE_CHECKING:  # pragma: no cover - annotations only
+    import pandas as pd
+
+    from ..sizing import SystemSummary
+
+__all__ = ["add_commands", "system_frame", "cable_inputs"]
+
+_KINDS = ("r1_system",)
+_SYSTEM_FLAGS = {
+    "shape": "system.shape",
+    "volume_ft3": "system.volume_ft3",
+    "altitude_ft": "system.altitude_ft",
+    "payload_lb": "system.payload_lb",
+    "tether_kind": "system.tether_kind",
+    "operating_time_hr": "system.operating_time_hr",
+    "amgal_shortfall": "system.amgal_shortfall",
+}
+
+
+def _add_system_flags(p: argparse.ArgumentParser, volume: bool = True) -> None:
+    add_case_options(p, _KINDS)
+    p.add_argument("--shape", help="balloon shape: vee, bj, gac1649_thin, gac1649_thick")
+    if volume:
+        p.add_argument("--volume-ft3", type=float, help="hull volume, ft³")
+    p.add_argument("--altitude-ft", type=float, help="design altitude, ft")
+    p.add_argument("--payload-lb", type=float, help="payload, lb")
+    p.add_argument("--tether-kind", choices=("nolaro", "amgal"), help="tether construction")
+    p.add_argument("--operating-time-hr", type=float, help="time at altitude, hr")
+    p.add_argument("--amgal-shortfall", type=float,
+                   help="fraction a listed Amgal size may fall short of SF × T (R1: 0.05)")
+
+
+def _flags(volume: bool = True) -> dict[str, str]:
+    return {k: v for k, v in _SYSTEM_FLAGS.items() if volume or k != "volume_ft3"}
+
+
+# ----------------------------------------------------------------------------- system
+
+
+def system_frame(summary: SystemSummary) -> pd.DataFrame:
+    """A :class:`tbal.sizing.SystemSummary` as an item/value table.
+
+    Parameters
+    ----------
+    summary : tbal.sizing.SystemSummary
+        The designed system.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``item, value``: the Table XII and XIV quantities, then the
+        ``issues`` if the system does not work.
+    """
+    import pandas as pd
+
+    row = summary.to_frame().iloc[0]
+    out = pd.DataFrame({"item": row.index, "value": [_text(v) for v in row.values]})
+    if summary.issues:
+        extra = pd.DataFrame({"item": ["issue"] * len(summary.issues), "value": list(summary.issues)})
+        out = pd.concat([out, extra], ignore_index=True)
+    return out
+
+
+def _text(v: object) -> str:
+    import numpy as np
+
+    if isinstance(v, (float, np.floating)):
+        return f"{float(v):.6g}"
+    return str(v)
+
+
+def _cmd_system(args: argparse.Namespace, out: IO[str]) -> int:
+    from .. import sizing
+
+    case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
+    summary = sizing.system(**case.section("system"), solve_cable=not args.no_cable)
+    if args.format == "table":
+        emit(system_frame(summary), "table", out)
+    else:
+        frame = summary.to_frame().assign(issues="; ".join(summary.issues))
+        emit(frame, args.format, out)
+    return 0
+
+
+# ----------------------------------------------------------------------------- weight
+
+
+def _cmd_weight(args: argparse.Namespace, out: IO[str]) -> int:
+    from .. import weights
+
+    if not args.case and args.tether_kind is None:
+        args.tether_kind = "nolaro"  # a system deck needs one; the balloon weight does not use it
+    case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
+    sys_values = case.section("system")
+    keep = ("shape", "volume_ft3", "payload_lb", "altitude_ft", "operating_time_hr")
+    kwargs = {k: sys_values[k] for k in keep if k in sys_values}
+    if args.wind_knots is not None:
+        kwargs["wind_knots"] = args.wind_knots
+    if args.alpha_deg is not None:
+        kwargs["alpha_deg"] = args.alpha_deg
+    frame = weights.balloon_weight(**kwargs).to_frame().reset_index()
+    emit(frame, args.format, out)
+    return 0
+
+
+# ----------------------------------------------------------------------------- size
+
+
+def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
+    import pandas as pd
+
+    from .. import sizing
+    from ..booktools.progress import progress
+
+    if args.set and not args.case:
+        raise ValueError("--set changes a deck: give --case too")
+    case = case_from_args(args, _KINDS) if args.case else None
+    base = case.section("system") if case else {}
+    shape = args.shape or base.get("shape")
+    tether_kind = args.tether_kind or base.get("tether_kind")
+    altitudes = args.altitude_ft or ([base["altitude_ft"]] if "altitude_ft" in base else None)
+    payloads = args.payload_lb or ([base["payload_lb"]] if "payload_lb" in base else None)
+    missing = [n for n, v in (("--shape", shape), ("--tether-kind", tether_kind),
+                              ("--altitude-ft", altitudes), ("--payload-lb", payloads)) if not v]
+    if missing:
+        raise ValueError(f"missing {', '.join(missing)} (or give --case)")
+    shortfall = args.amgal_shortfall if args.amgal_shortfall is not None else base.get(
+        "amgal_shortfall", 0.0)
+    rows = []
+    grid = [(h, p) for h in altitudes for p in payloads]
+    for h, p in progress(grid, desc="static solutions", unit="case"):
+        try:
+            v = sizing.minimum_static_volume(
+                shape, float(h), float(p), tether_kind, excess_buoyancy=args.excess_buoyancy,
+                amgal_shortfall=shortfall, tether_strength_lb=args.tether_strength_lb,
+            )
+            note = ""
+        except ValueError as exc:
+            if len(grid) == 1:
+                raise
+            v, note = float("nan"), str(exc)
+        rows.append((shape, tether_kind, float(h), float(p), args.excess_buoyancy, v, note))
+    frame = pd.DataFrame(rows, columns=["shape", "tether_kind", "altitude_ft", "payload_lb",
+                                        "excess_buoyancy", "minimum_volume_ft3", "note"])
+    if not frame["note"].any():
+        frame = frame.drop(columns="note")
+    emit(frame, args.format, out)
+    return 0
+
+
+# ----------------------------------------------------------------------------- cable
+
+
+def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
+    """Tether, top altitude and top loads for ``tbal cable`` from a deck and flags.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed ``cable`` arguments.
+
+    Returns
+    -------
+    dict
+        ``tether, top_altitude_ft, lift_lb, drag_lb`` (lb, ft).
+
+    Raises
+    ------
+    ValueError
+        If a value is neither in the deck nor given as a flag, or the deck's
+        system has no tether strong enough.
+    """
+    from .. import sizing, tethers
+
+    found: dict = {}
+    if args.case:
+        case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
+        summary = sizing.system(**case.section("system"), solve_cable=False)
+        survival = args.wind == "survival"
+        found = {
+            "tether": summary.tether,
+            "top_altitude_ft": summary.altitude_ft,
+            "lift_lb": summary.total_lift_survival_lb if survival else summary.total_lift_operational_lb,
+            "drag_lb": (summary.survival if survival else summary.operational).drag_lb,
+        }
+        if summary.tether is None and args.breaking_strength_lb is None:
+            raise ValueError(f"{case.name}: {'; '.join(summary.issues)}")
+    if args.breaking_strength_lb is not None:
+        make = tethers.amgal if args.tether == "amgal" else tethers.nolaro
+        found["tether"] = make(args.breaking_strength_lb)
+    for name in ("top_altitude_ft", "lift_lb", "drag_lb"):
+        if getattr(args, name) is not None:
+            found[name] = getattr(args, name)
+    missing = [n for n in ("tether", "top_altitude_ft", "lift_lb", "drag_lb") if n not in found]
+    if missing:
+        flags = {"tether": "--breaking-strength-lb"}
+        raise ValueError(
+            "missing " + ", ".join(flags.get(n, "--" + n.replace("_", "-")) for n in missing)
+            + " (or give --case)"
+        )
+    return found
+
+
+def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
+    import pandas as pd
+
+    from .. import cable, wind
+
+    inputs = cable_inputs(args)
+    profile = wind.survival_wind_fps if args.wind == "survival" else wind.operational_wind_fps
+    scale = args.wind_scale
+    if scale < 0:
+        raise ValueError(f"--wind-scale must be >= 0, got {scale:g}")
+    sol = cable.solve(
+        inputs["tether"], float(inputs["top_altitude_ft"]), float(inputs["lift_lb"]),
+        float(inputs["drag_lb"]), wind_fps=lambda h: scale * profile(h), cd=args.cd,
+        method=args.method, step_ft=args.step_ft, ground_altitude_ft=args.ground_altitude_ft,
+    )
+    t = inputs["tether"]
+    summary = pd.DataFrame(
+        [
+            ("tether", t.name, ""),
+            ("tether diameter", f"{12 * t.diameter_ft:.4g}", "in"),
+            ("tether weight", f"{1000 * t.weight_lb_per_ft:.4g}", "lb/1000 ft"),
+            ("balloon altitude", f"{inputs['top_altitude_ft']:.6g}", "ft"),
+            ("top lift L_N", f"{inputs['lift_lb']:.6g}", "lb"),
+            ("top drag D", f"{inputs['drag_lb']:.6g}", "lb"),
+            ("wind", f"{args.wind} x {scale:g}", ""),
+            ("cable length", f"{sol.length_ft:.6g}", "ft"),
+            ("downwind excursion", f"{sol.downwind_ft:.6g}", "ft"),
+            ("bottom angle from vertical", f"{sol.bottom_angle_deg:.4g}", "deg"),
+            ("top tension", f"{sol.top_tension_lb:.6g}", "lb"),
+            ("bottom tension", f"{sol.bottom_tension_lb:.6g}", "lb"),
+            ("cable weight", f"{sol.tether_weight_lb:.6g}", "lb"),
+            ("reached the ground", str(sol.reached_ground), ""),
+            ("turns horizontal at",
+             "" if sol.horizontal_at_ft is None else f"{sol.horizontal_at_ft:.6g}", "ft"),
+        ],
+        columns=["item", "value", "unit"],
+    )
+    if args.profile:
+        emit_sections({"cable": summary, "profile": sol.to_frame()}, args.format, out)
+    else:
+        emit(summary, args.format, out)
+    return 0
+
+
+# ----------------------------------------------------------------------------- registration
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Add ``cable``, ``weight``, ``system`` and ``size``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The top-level parser's subparsers.
+    """
+    p = add_command(
+        sub, "cable",
+        "steady 3-D tether profile under the R1 wind (R1 App. I, Tables XIII-XIV)",
+        "tbal cable --case r1_bj_46k_nolaro                  # the deck's sized tether and loads\n"
+        "tbal cable --case r1_bj_46k_nolaro --method ode --profile --format csv\n"
+        "tbal cable --breaking-strength-lb 3813 --top-altitude-ft 5000 --lift-lb 1058 --drag-lb 352",
+        _cmd_cable,
+    )
+    _add_system_flags(p)
+    p.add_argument("--tether", choices=("nolaro", "amgal"), default="nolaro",
+                   help="construction of a tether given by --breaking-strength-lb")
+    p.add_argument("--breaking-strength-lb", type=float,
+                   help="use this tether instead of the deck's sized one, lb")
+    p.add_argument("--top-altitude-ft", type=float, help="balloon altitude, ft")
+    p.add_argument("--lift-lb", type=float, help="total lift at the cable top L_N, lb")
+    p.add_argument("--drag-lb", type=float, help="balloon drag at the cable top D, lb")
+    p.add_argument("--wind", choices=("operational", "survival"), default="operational",
+                   help="R1 wind profile (with --case also selects the loads)")
+    p.add_argument("--wind-scale", type=float, default=1.0, help="factor on the wind speed")
+    p.add_argument("--method", choices=("difference", "ode"), default="difference",
+                   help="R1's difference scheme or adaptive ODE integration")
+    p.add_argument("--step-ft", type=float, help="cable length per step, ft (default 200)")
+    p.add_argument("--ground-altitude-ft", type=float, default=0.0, help="tether site altitude, ft")
+    p.add_argument("--cd", type=float, default=1.1, help="cable drag coefficient")
+    p.add_argument("--profile", action="store_true", help="also print the profile, step by step")
+
+    p = add_command(
+        sub, "weight",
+        "balloon weight breakdown by R1 App. II (Tables IV-V)",
+        "tbal weight --case r1_bj_46k_nolaro\n"
+        "tbal weight --shape bj --volume-ft3 60000 --payload-lb 1000 --altitude-ft 10000 --format json",
+        _cmd_weight,
+    )
+    _add_system_flags(p)
+    p.add_argument("--wind-knots", type=float, help="design wind, knots (default: R1 survival)")
+    p.add_argument("--alpha-deg", type=float, help="angle of attack, deg (default: trim)")
+
+    p = add_command(
+        sub, "system",
+        "one balloon/cable system: its R1 Table XII row and Table XIV cable",
+        "tbal system --case r1_vee_80k_nolaro\n"
+        "tbal system --case r1_bj_46k_nolaro --set system.payload_lb=2000\n"
+        "tbal system --shape bj --volume-ft3 60000 --altitude-ft 10000 --payload-lb 1000 "
+        "--tether-kind nolaro",
+        _cmd_system,
+    )
+    _add_system_flags(p)
+    p.add_argument("--no-cable", action="store_true", help="skip the cable profile")
+
+    p = add_command(
+        sub, "size",
+        "minimum static volume: the smallest balloon that floats its tether (R1 Figs 37-41)",
+        "tbal size --shape bj --altitude-ft 5000 10000 20000 --payload-lb 1000 --tether-kind nolaro\n"
+        "tbal size --case r1_bj_46k_nolaro --excess-buoyancy 0.1",
+        _cmd_size,
+    )
+    add_case_options(p, _KINDS)
+    p.add_argument("--shape", help="balloon shape: vee, bj, gac1649_thin, gac1649_thick")
+    p.add_argument("--altitude-ft", type=float, nargs="+", help="design altitude(s), ft")
+    p.add_argument("--payload-lb", type=float, nargs="+", help="payload(s), lb")
+    p.add_argument("--tether-kind", choices=("nolaro", "amgal"), help="tether construction")
+    p.add_argument("--excess-buoyancy", type=float, default=0.0,
+                   help="required free lift over the weight lifted, in [0, 0.5)")
+    p.add_argument("--amgal-shortfall", type=float, help="as for 'tbal system'")
+    p.add_argument("--tether-strength-lb", type=float,
+                   help="hold the tether at the Amgal size of this strength, lb")

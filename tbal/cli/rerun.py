@@ -1,0 +1,79 @@
+"""``tbal rerun``: execute a chapter with new parameter values (see :mod:`tbal.booktools.rerun`).
+
+pandas, papermill and nbconvert are imported only when the command runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import IO
+
+from .options import add_command
+from .output import emit
+
+__all__ = ["add_commands"]
+
+
+def _cmd_rerun(args: argparse.Namespace, out: IO[str]) -> int:
+    from ..booktools import rerun
+
+    if args.chapter is None:
+        import pandas as pd
+
+        emit(pd.DataFrame({"chapter": rerun.chapters()}), args.format, out)
+        return 0
+    if args.list:
+        emit(rerun.parameters_frame(args.chapter), args.format, out)
+        return 0
+    values: dict[str, str] = {}
+    for name, value in args.parameter or []:
+        if name in values:
+            raise ValueError(f"parameter {name!r} given twice")
+        values[name] = value
+    import papermill
+
+    try:
+        result = rerun.rerun(args.chapter, values, args.output_dir, html=not args.no_html,
+                             timeout_s=args.timeout_s)
+    except papermill.PapermillExecutionError as exc:
+        print(
+            f"tbal rerun: error: cell {exc.exec_count} of {args.chapter} raised "
+            f"{exc.ename}: {exc.evalue}\n(the partly executed notebook is in {args.output_dir})",
+            file=sys.stderr,
+        )
+        return 1
+    emit(result.to_frame(), args.format, out)
+    return 0
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Add the ``rerun`` command.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The top-level parser's subparsers.
+    """
+    p = add_command(
+        sub,
+        "rerun",
+        "execute a chapter with new parameter values; writes the notebook and an HTML page",
+        "tbal rerun r1/s1_introduction -p reader_altitude_ft 8000 -o my_run\n"
+        "tbal rerun r1/s1_introduction --list     # the chapter's parameters\n"
+        "tbal rerun                               # the chapters",
+        _cmd_rerun,
+    )
+    p.add_argument(
+        "chapter", nargs="?",
+        help="chapter name under book/ (r1/s1_introduction), its stem, or a notebook path; "
+        "omit to list the chapters",
+    )
+    p.add_argument(
+        "-p", "--parameter", nargs=2, action="append", metavar=("NAME", "VALUE"),
+        help="set a parameter of the chapter's 'parameters' cell (repeatable)",
+    )
+    p.add_argument("-o", "--output-dir", default="rerun", help="folder for the outputs")
+    p.add_argument("--list", action="store_true", help="list the chapter's parameters and exit")
+    p.add_argument("--no-html", action="store_true", help="write only the executed notebook")
+    p.add_argument("--timeout-s", type=float, default=600.0, help="longest time per cell, s")

@@ -1,0 +1,118 @@
+"""Diagnostics of the R1 §V, §VII and App. I chapters: the Table XIII printout next to the
+computed profile, cable end values, and the tension rule behind the Table XIV tensions.
+
+Computed from tbal and R1's printed inputs (:mod:`tbal.r1_inputs`); the registered
+rows are in :mod:`tbal.reproductions.r1_cables`.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from .. import published
+from ..cable import CableSolution
+from ..cable_catenary import weight_only_tension
+from ..r1_inputs import table_xiv_systems
+
+__all__ = ["END_VALUES", "XIII_COLUMNS", "cable_ends", "printed_ends", "table_xiii_frames",
+           "tension_rule_table"]
+
+#: end values of a cable, as :func:`cable_ends` returns them (units in the names).
+END_VALUES: tuple[str, ...] = ("length_ft", "downwind_ft", "bottom_phi_deg", "bottom_angle_deg",
+                               "bottom_tension_lb", "tether_weight_lb", "horizontal_at_ft")
+#: Table XIII printout columns compared with the computed profile.
+XIII_COLUMNS: tuple[str, ...] = ("x_ft", "z_ft", "phi_deg", "tension_lb", "wind_fps")
+
+
+def cable_ends(solution: CableSolution) -> pd.Series:
+    """End values of a solved cable.
+
+    Parameters
+    ----------
+    solution : CableSolution
+        A solved profile.
+
+    Returns
+    -------
+    pandas.Series
+        Index :data:`END_VALUES`: length and downwind displacement (ft), PHI and
+        θ_B at the lower end (deg), bottom tension and cable weight (lb), and the
+        altitude where the cable turned horizontal (ft; NaN if it reached the ground).
+    """
+    h1 = solution.horizontal_at_ft
+    return pd.Series({
+        "length_ft": solution.length_ft, "downwind_ft": solution.downwind_ft,
+        "bottom_phi_deg": solution.bottom_phi_deg, "bottom_angle_deg": solution.bottom_angle_deg,
+        "bottom_tension_lb": solution.bottom_tension_lb,
+        "tether_weight_lb": solution.tether_weight_lb,
+        "horizontal_at_ft": float("nan") if h1 is None else float(h1),
+    })
+
+
+def printed_ends(system: str) -> pd.Series:
+    """The sea-level row of one Table XIV system, as :func:`cable_ends` values.
+
+    Parameters
+    ----------
+    system : str
+        Table XIV system key, e.g. ``"bj_46k_nolaro"``.
+
+    Returns
+    -------
+    pandas.Series
+        Index :data:`END_VALUES` (ft, deg, lb); ``horizontal_at_ft`` NaN.
+    """
+    g = published.wide("R1", "XIV").loc[f"{system}@SL"]
+    return pd.Series({
+        "length_ft": g["length_ft"], "downwind_ft": g["x_ft"], "bottom_phi_deg": g["phi_deg"],
+        "bottom_angle_deg": 180.0 - g["phi_deg"], "bottom_tension_lb": g["tension_lb"],
+        "tether_weight_lb": g["tether_weight_lb"], "horizontal_at_ft": float("nan"),
+    })
+
+
+def table_xiii_frames(solution: CableSolution) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """R1 Table XIII printout and the computed profile at the printed cable lengths.
+
+    Parameters
+    ----------
+    solution : CableSolution
+        The Table XIII case solved in 200-ft steps.
+
+    Returns
+    -------
+    tuple of pandas.DataFrame
+        ``(published, computed)``, index the cable length s (ft), columns
+        :data:`XIII_COLUMNS` (ft, ft, deg, lb, ft/s); illegible printout cells are NaN.
+    """
+    xiii = published.wide("R1", "XIII").drop(index=["inputs", "5800"])
+    comp = solution.profile.set_index("length_ft").loc[xiii.index.astype(float)]
+    cols = list(XIII_COLUMNS)
+    return xiii[cols].set_axis(comp.index), comp[cols]
+
+
+def tension_rule_table() -> pd.DataFrame:
+    """Table XIV tensions below the balloon against the rule T = T_top − w Δh.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``(system, altitude_ft)`` for every tabulated altitude below each
+        balloon; columns ``published_lb`` (Table XIV), ``top_lb`` (its tension at
+        the balloon), ``rule_lb`` (:func:`tbal.cable_catenary.weight_only_tension`
+        with the Table XIV cable weight), lb, and ``difference_pct``.
+    """
+    xiv = published.wide("R1", "XIV")
+    sy = table_xiv_systems()
+    rows = []
+    for key in [k for k in xiv.index if "@" in k]:
+        s, alt = key.split("@")
+        h = 0.0 if alt == "SL" else float(alt)
+        top_h = float(sy.loc[s, "altitude_ft"])
+        if h == top_h:
+            continue
+        t_top = float(xiv.loc[f"{s}@{int(top_h)}", "tension_lb"])
+        rule = weight_only_tension(t_top, float(sy.loc[s, "weight_lb_per_ft"]), top_h - h)
+        pub = float(xiv.loc[key, "tension_lb"])
+        rows.append({"system": s, "altitude_ft": h, "published_lb": pub, "top_lb": t_top,
+                     "rule_lb": rule, "difference_pct": 100 * (pub / rule - 1)})
+    return pd.DataFrame(rows).set_index(["system", "altitude_ft"])
