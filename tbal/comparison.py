@@ -3,6 +3,8 @@
 A *reproduction* is a function registered with :func:`register` for one
 (report, table); it returns :class:`Comparison` rows.  The reproductions live in
 :mod:`tbal.reproductions` and import this module; :mod:`tbal.scorecard` runs them.
+Each row says what it proves (its ``basis``, one of :data:`BASES`; see
+:mod:`tbal.scorecard`).
 """
 
 from __future__ import annotations
@@ -12,7 +14,15 @@ from typing import Callable, Iterable
 
 import numpy as np
 
-__all__ = ["Comparison", "Reproduction", "REGISTRY", "register"]
+__all__ = ["BASES", "HEADLINE_BASES", "BASELINE_RTOL", "Comparison", "Reproduction", "REGISTRY",
+           "register"]
+
+#: what a row can prove, strongest first.
+BASES: tuple[str, ...] = ("independent", "held-out", "calibrated", "arithmetic")
+#: the bases a headline counts: genuine predictions.
+HEADLINE_BASES: tuple[str, ...] = ("independent", "held-out")
+#: default largest relative change of a computed value against its baseline.
+BASELINE_RTOL: float = 1e-6
 
 
 @dataclass(frozen=True)
@@ -26,7 +36,7 @@ class Comparison:
     table : str
         Table (or text passage) id.
     item : str
-        What is compared, e.g. ``"5000 ft density"``.
+        What is compared, e.g. ``"5000 ft density"``; unique within (report, table).
     published : float
         The report's value (corrected where listed in the errata).
     computed : float
@@ -34,9 +44,23 @@ class Comparison:
     unit : str
         Unit of both values.
     tolerance : float
-        Largest acceptable relative error (absolute where ``published`` is 0).
+        The agreement the book asserts, relative (absolute where ``published`` is 0):
+        half a unit in the last printed digit, or a stated model limit.
     explanation : str
         Why the row differs, where it does by more than "close".
+    basis : str
+        What the row proves: one of :data:`BASES`.
+    calibration : str
+        For ``held-out`` and ``calibrated`` rows, the calibrated input and what it
+        was fitted to; for ``arithmetic`` rows, the relation applied.
+    baseline_rtol : float
+        Largest relative change against the committed baseline (:data:`BASELINE_RTOL`
+        unless an integrator or a random seed makes a looser one necessary).
+    baseline_note : str
+        Why ``baseline_rtol`` is looser than the default (required then).
+    also_published : str
+        Where else the report prints the same quantity, with the value printed there
+        (a quantity is scored once).
     """
 
     report: str
@@ -47,6 +71,25 @@ class Comparison:
     unit: str
     tolerance: float
     explanation: str = ""
+    basis: str = "independent"
+    calibration: str = ""
+    baseline_rtol: float = BASELINE_RTOL
+    baseline_note: str = ""
+    also_published: str = ""
+
+    def __post_init__(self) -> None:
+        where = f"{self.report} {self.table} {self.item!r}"
+        if self.basis not in BASES:
+            raise ValueError(f"{where}: basis must be one of {', '.join(BASES)}; got {self.basis!r}")
+        if self.basis != "independent" and not self.calibration.strip():
+            raise ValueError(f"{where}: a {self.basis} row must name its calibration or relation")
+        if not (np.isfinite(self.tolerance) and self.tolerance >= 0):
+            raise ValueError(f"{where}: tolerance must be a finite number >= 0; got {self.tolerance!r}")
+        if not (self.baseline_rtol >= BASELINE_RTOL and np.isfinite(self.baseline_rtol)):
+            raise ValueError(f"{where}: baseline_rtol must be in [{BASELINE_RTOL:g}, inf); "
+                             f"got {self.baseline_rtol!r}")
+        if self.baseline_rtol != BASELINE_RTOL and not self.baseline_note.strip():
+            raise ValueError(f"{where}: a looser baseline_rtol needs a baseline_note saying why")
 
     @property
     def rel_error(self) -> float:

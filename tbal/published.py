@@ -18,7 +18,8 @@ from importlib import resources
 
 import pandas as pd
 
-__all__ = ["COLUMNS", "all_numbers", "table", "wide", "value", "errata", "tables"]
+__all__ = ["COLUMNS", "all_numbers", "table", "wide", "value", "errata", "tables", "half_unit",
+           "precision"]
 
 #: columns of every published-number CSV.
 COLUMNS: tuple[str, ...] = (
@@ -35,17 +36,18 @@ def _load() -> pd.DataFrame:
             continue
         with entry.open("r", encoding="utf-8") as fh:
             df = pd.read_csv(
-                fh, dtype={c: str for c in COLUMNS if c != "value"}, keep_default_na=False
+                fh, dtype=str, keep_default_na=False
             )
         missing = set(COLUMNS) - set(df.columns)
         if missing:
             raise ValueError(f"{entry.name}: missing columns {sorted(missing)}")
         df = df.loc[:, list(COLUMNS)]
+        df["value_text"] = df["value"]
         df["value"] = pd.to_numeric(df["value"], errors="raise")
         df["file"] = entry.name
         frames.append(df)
     if not frames:
-        return pd.DataFrame(columns=[*COLUMNS, "file"])
+        return pd.DataFrame(columns=[*COLUMNS, "value_text", "file"])
     out = pd.concat(frames, ignore_index=True)
     dup = out.duplicated(["report", "table", "row", "column"], keep=False)
     if dup.any():
@@ -60,7 +62,8 @@ def all_numbers() -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns ``report, table, row, column, value, unit, printed, note, file``.
+        Columns ``report, table, row, column, value, unit, printed, note``, the value
+        as the file holds it (``value_text``) and the ``file``.
     """
     return _load().copy()
 
@@ -165,3 +168,63 @@ def errata() -> pd.DataFrame:
     return out[
         ["report", "table", "row", "column", "printed", "corrected", "unit", "evidence"]
     ].reset_index(drop=True)
+
+
+def half_unit(text: str) -> float:
+    """Half a unit in the last digit of a number as written.
+
+    Parameters
+    ----------
+    text : str
+        The number as printed, e.g. ``"1,391"``, ``"0.0205"``, ``"1.5e-3"``.
+
+    Returns
+    -------
+    float
+        Half a unit in its last written digit (``0.5``, ``5e-05``, ``5e-05``), in the
+        number's own unit.
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not a number.
+    """
+    t = str(text).strip().replace(",", "").lower()
+    mantissa, _, exponent = t.partition("e")
+    try:
+        float(t)
+        exp = int(exponent) if exponent else 0
+    except ValueError:
+        raise ValueError(f"not a printed number: {text!r}") from None
+    decimals = len(mantissa.partition(".")[2]) if "." in mantissa else 0
+    return 0.5 * 10.0 ** (exp - decimals)
+
+
+def precision(report: str, table_id: str, row: str, column: str) -> float:
+    """Relative precision of a published number: half a unit in its last digit over its size.
+
+    This is the agreement a reproduction of that number can be held to when nothing
+    else limits it (``Comparison.tolerance``).
+
+    Parameters
+    ----------
+    report, table_id, row, column : str
+        Its provenance.
+
+    Returns
+    -------
+    float
+        ``half_unit / |value|``, dimensionless (the absolute half unit where the value is 0).
+
+    Raises
+    ------
+    ValueError
+        If the number is not registered.
+    """
+    df = table(report, table_id)
+    sel = df[(df["row"] == str(row)) & (df["column"] == str(column))]
+    if sel.empty:
+        raise ValueError(f"no published number {report}/{table_id} row={row!r} column={column!r}")
+    r = sel.iloc[0]
+    h = half_unit(r["value_text"])
+    return h / abs(float(r["value"])) if float(r["value"]) != 0 else h

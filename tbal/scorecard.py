@@ -3,13 +3,34 @@
 A *reproduction* is a function registered with :func:`register` for one
 (report, table); it returns :class:`Comparison` rows, each pairing a number
 from :mod:`tbal.published` with the value a :mod:`tbal` computation gives
-for the same case, and the relative tolerance it must meet.  The
-reproductions live in :mod:`tbal.reproductions` (one module per chapter) and
-are imported on first use.
+for the same case.  The reproductions live in :mod:`tbal.reproductions` (one
+module per chapter family) and are imported on first use.
 
-Status of a row by its relative error: ``exact`` (≤ 0.5 %), ``close`` (≤ 2 %),
-``fair`` (≤ 10 %), ``off`` (> 10 %, explained in the chapter).  Where the
-published value is zero the absolute difference is used instead.
+Two promises, kept apart
+------------------------
+*Agreement with the report.*  Each row carries the agreement the book asserts
+for it (``tolerance``, from the printed precision of the published value or a
+stated model limit) and says what it proves (``basis``):
+
+* ``independent`` — computed from report inputs that were not fitted to, or
+  read from, the compared numbers;
+* ``held-out`` — depends on an input calibrated on other rows only (the row
+  names the calibration), so it is still a prediction;
+* ``calibrated`` — depends on an input fitted to this row's own table;
+* ``arithmetic`` — a relation applied to published numbers, no tbal model.
+
+Headlines count ``independent`` and ``held-out`` rows (:data:`HEADLINE_BASES`).
+Status by relative error: ``exact`` (≤ 0.5 %), ``close`` (≤ 2 %), ``fair``
+(≤ 10 %), ``off`` (> 10 %, explained in the chapter).  Rows outside their
+asserted agreement are listed (:func:`outside_agreement`), never hidden.
+
+*Protection against drift.*  A committed baseline, one file per report
+(``tbal/data/baseline/R1.csv`` ..), holds every row's published and computed
+value at full precision.  :func:`check` fails when a computed value leaves its
+baseline by more than the row's ``baseline_rtol`` (1e-6 unless the row says why),
+when a row appears or disappears, or when a row's status or agreement gets
+worse.  :func:`write_baseline` (``tbal scorecard --update-baseline``) rewrites
+it, so every changed number is a reviewed diff.
 """
 
 from __future__ import annotations
@@ -17,14 +38,22 @@ from __future__ import annotations
 import importlib
 import pkgutil
 from dataclasses import asdict
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import Iterable
 
+import numpy as np
 import pandas as pd
 
 from . import comparison
-from .comparison import Comparison, register
+from .comparison import BASELINE_RTOL, BASES, HEADLINE_BASES, Comparison, register
 
 __all__ = [
     "STATUS_LIMITS",
+    "BASES",
+    "HEADLINE_BASES",
+    "BASELINE_RTOL",
     "Comparison",
     "register",
     "registered",
@@ -32,6 +61,13 @@ __all__ = [
     "check",
     "status_of",
     "summary",
+    "headline",
+    "outside_agreement",
+    "baseline",
+    "baseline_path",
+    "regressions",
+    "write_baseline",
+    "calibrations",
 ]
 
 #: upper bound of the relative error for each status, in order.
@@ -41,6 +77,8 @@ STATUS_LIMITS: tuple[tuple[str, float], ...] = (
     ("fair", 0.10),
     ("off", float("inf")),
 )
+_KEY = ["report", "table", "item"]
+_RANK = {name: k for k, (name, _) in enumerate(STATUS_LIMITS)}
 
 
 def _load_reproductions() -> None:
@@ -110,25 +148,53 @@ def scorecard(report: str | None = None, table: str | None = None) -> pd.DataFra
     -------
     pandas.DataFrame
         The :class:`Comparison` fields plus ``rel_error``, ``status`` and
-        ``within`` (whether the row meets its tolerance).
+        ``within`` (whether the row meets its asserted agreement).
 
     Raises
     ------
     ValueError
-        If nothing is registered for the selection.
+        If nothing is registered for the selection, or two rows share a
+        (report, table, item) key.
     """
     rows = _rows(report, table)
     if not rows:
         raise ValueError(f"no reproductions registered for report={report!r} table={table!r}")
     df = pd.DataFrame([asdict(r) for r in rows])
+    dup = df.duplicated(_KEY, keep=False)
+    if dup.any():
+        raise ValueError(f"scorecard rows share a key: {df.loc[dup, _KEY].iloc[0].tolist()}")
     df["rel_error"] = [r.rel_error for r in rows]
     df["status"] = [status_of(e) for e in df["rel_error"]]
     df["within"] = df["rel_error"] <= df["tolerance"]
     return df
 
 
-def summary(card: pd.DataFrame) -> pd.DataFrame:
+def summary(card: pd.DataFrame, bases: Iterable[str] | None = HEADLINE_BASES) -> pd.DataFrame:
     """Counts of rows per status and report.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`scorecard`.
+    bases : iterable of str or None, optional
+        Count only rows of these bases (default: the headline's, independent and
+        held-out); ``None`` counts every row.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index report, one column per status, plus ``total``.
+    """
+    order = [name for name, _ in STATUS_LIMITS]
+    if bases is not None:
+        card = card[card["basis"].isin(list(bases))]
+    counts = pd.crosstab(card["report"], card["status"]).reindex(columns=order, fill_value=0)
+    counts["total"] = counts.sum(axis=1)
+    return counts
+
+
+def headline(card: pd.DataFrame) -> pd.DataFrame:
+    """Rows per basis and status, with the share within 2 % of each basis.
 
     Parameters
     ----------
@@ -138,16 +204,176 @@ def summary(card: pd.DataFrame) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Index report, one column per status, plus ``total``.
+        Index basis (in :data:`BASES` order, only those present), one column per
+        status, ``total``, ``within 2 %`` (share, %) and ``outside agreement``.
     """
     order = [name for name, _ in STATUS_LIMITS]
-    counts = pd.crosstab(card["report"], card["status"]).reindex(columns=order, fill_value=0)
+    counts = pd.crosstab(card["basis"], card["status"]).reindex(columns=order, fill_value=0)
+    counts = counts.reindex([b for b in BASES if b in counts.index])
     counts["total"] = counts.sum(axis=1)
+    counts["within 2 %"] = 100 * (counts["exact"] + counts["close"]) / counts["total"]
+    counts["outside agreement"] = (~card["within"]).groupby(card["basis"]).sum().reindex(
+        counts.index).astype(int)
     return counts
 
 
+def outside_agreement(card: pd.DataFrame) -> pd.DataFrame:
+    """The rows whose error exceeds the agreement the book asserts for them.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`scorecard`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Those rows of ``card``.
+    """
+    return card[~card["within"]]
+
+
+def baseline_path(report: str) -> Path:
+    """Where the committed baseline of one report lives (``tbal/data/baseline/R1.csv``).
+
+    Parameters
+    ----------
+    report : str
+        Report id.
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    return Path(str(resources.files("tbal") / "data" / "baseline")) / f"{report}.csv"
+
+
+_BASE_COLUMNS = [*_KEY, "published", "computed", "status", "within"]
+
+
+@lru_cache(maxsize=1)
+def _baseline_frame(path: str, mtime: float) -> pd.DataFrame:
+    del mtime  # part of the cache key only
+    return pd.read_csv(path, dtype={"report": str, "table": str, "item": str, "status": str},
+                       keep_default_na=False)
+
+
+def baseline(report: str | None = None) -> pd.DataFrame:
+    """The committed baseline: every row's key, published and computed value, status.
+
+    Parameters
+    ----------
+    report : str, optional
+        Only this report (default: every report with a baseline file).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``report, table, item, published, computed, status, within``
+        (empty where no baseline has been written).
+    """
+    folder = baseline_path("R1").parent
+    paths = [baseline_path(report)] if report is not None else sorted(folder.glob("*.csv"))
+    frames = [_baseline_frame(str(p), p.stat().st_mtime) for p in paths if p.exists()]
+    if not frames:
+        return pd.DataFrame(columns=_BASE_COLUMNS)
+    return pd.concat(frames, ignore_index=True)
+
+
+def write_baseline(report: str | None = None, folder: str | Path | None = None) -> list[Path]:
+    """Rewrite the baseline from the scorecard (``tbal scorecard --update-baseline``).
+
+    Parameters
+    ----------
+    report : str, optional
+        Only this report's file (default: every report).
+    folder : str or Path, optional
+        Where to write (default: the package's ``data/baseline``).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written, one per report.
+    """
+    card = scorecard(report)
+    out_dir = Path(folder) if folder is not None else baseline_path("R1").parent
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for rep, part in card.groupby("report", sort=True):
+        path = out_dir / f"{rep}.csv"
+        part[_BASE_COLUMNS].sort_values(_KEY).to_csv(path, index=False, float_format="%.17g",
+                                                    lineterminator="\n")
+        written.append(path)
+    _baseline_frame.cache_clear()
+    return written
+
+
+def _selected(frame: pd.DataFrame, report: str | None, table: str | None) -> pd.DataFrame:
+    keep = np.ones(len(frame), dtype=bool)
+    if report is not None:
+        keep &= (frame["report"] == report).to_numpy()
+    if table is not None:
+        keep &= (frame["table"] == table).to_numpy()
+    return frame[keep]
+
+
+def _moved(new: float, old: float, rtol: float) -> bool:
+    if np.isnan(new) and np.isnan(old):
+        return False
+    if not (np.isfinite(new) and np.isfinite(old)):
+        return new != old
+    return abs(new - old) > rtol * max(abs(old), 1e-300) if old != 0 else abs(new) > rtol
+
+
+def regressions(card: pd.DataFrame, report: str | None = None, table: str | None = None,
+                base: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Where a scorecard leaves its committed baseline.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`scorecard` for the selection.
+    report, table : str, optional
+        The selection ``card`` covers (rows of the baseline outside it are ignored).
+    base : pandas.DataFrame, optional
+        The baseline (default: :func:`baseline`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One line per problem: ``report, table, item, problem`` (empty when the
+        scorecard matches its baseline).
+    """
+    base = _selected(baseline(report) if base is None else base, report, table)
+    old = {tuple(k): r for k, r in zip(base[_KEY].to_numpy().tolist(), base.itertuples())}
+    problems: list[tuple[str, str, str, str]] = []
+    seen = set()
+    for r in card.itertuples():
+        key = (r.report, r.table, r.item)
+        seen.add(key)
+        b = old.get(key)
+        if b is None:
+            problems.append((*key, "new row, not in the baseline"))
+            continue
+        rtol = float(getattr(r, "baseline_rtol", BASELINE_RTOL))
+        if _moved(float(r.computed), float(b.computed), rtol):
+            problems.append((*key, f"computed {float(r.computed):.10g} left its baseline "
+                                   f"{float(b.computed):.10g} (relative tolerance {rtol:g})"))
+        if _moved(float(r.published), float(b.published), BASELINE_RTOL):
+            problems.append((*key, f"published value changed from {float(b.published):.10g} "
+                                   f"to {float(r.published):.10g}"))
+        if _RANK[r.status] > _RANK.get(b.status, len(_RANK)):
+            problems.append((*key, f"status worsened from {b.status} to {r.status}"))
+        if str(b.within) == "True" and not r.within:
+            problems.append((*key, "left its asserted agreement"))
+    for key in old:
+        if key not in seen:
+            problems.append((*key, "row vanished (in the baseline, not computed)"))
+    return pd.DataFrame(problems, columns=[*_KEY, "problem"])
+
+
 def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
-    """Raise if any registered row of the selection leaves its tolerance.
+    """Raise if the selection's scorecard leaves its committed baseline.
 
     Parameters
     ----------
@@ -159,22 +385,45 @@ def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        The scorecard of the selection, when every row is within tolerance.
+        The scorecard of the selection, when it matches its baseline.
 
     Raises
     ------
     AssertionError
-        Listing every row outside its tolerance.
+        Listing every row that moved, appeared, vanished or got worse.
     """
     card = scorecard(report, table)
-    bad = card[~card["within"]]
+    bad = regressions(card, report, table)
     if not bad.empty:
-        lines = [
-            f"{r.report} {r.table} {r.item}: published {r.published:g}, computed "
-            f"{r.computed:g} {r.unit} (error {100 * r.rel_error:.2f} % > {100 * r.tolerance:g} %)"
-            for r in bad.itertuples()
-        ]
+        lines = [f"{r.report} {r.table} {r.item}: {r.problem}" for r in bad.itertuples()]
         raise AssertionError(
-            f"{len(bad)} of {len(card)} rows outside tolerance:\n" + "\n".join(lines)
+            f"{len(bad)} scorecard problems against the baseline "
+            f"(`tbal scorecard --update-baseline` records a reviewed change):\n" + "\n".join(lines)
         )
     return card
+
+
+def calibrations() -> pd.DataFrame:
+    """Every input tbal infers from the reports, with the rows that test it.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The :class:`tbal.calibrations.Calibration` fields plus ``rows`` (scorecard rows
+        that depend on it), ``held_out_rows`` and ``held_out_max_error_pct`` (largest
+        relative error of its held-out rows, NaN where none).
+    """
+    from .calibrations import declared
+
+    _load_reproductions()
+    table = declared()
+    card = scorecard()
+    dep = card[card["basis"].isin(["held-out", "calibrated"])]
+    held = dep[dep["basis"] == "held-out"]
+    table["rows"] = [int((dep["calibration"] == n).sum()) for n in table["name"]]
+    table["held_out_rows"] = [int((held["calibration"] == n).sum()) for n in table["name"]]
+    table["held_out_max_error_pct"] = [
+        float(100 * held.loc[held["calibration"] == n, "rel_error"].max()) if (held["calibration"] == n).any()
+        else float("nan") for n in table["name"]
+    ]
+    return table

@@ -25,7 +25,7 @@ FLAT = (
 MODULES = (
     "added_mass", "aero", "atmosphere", "balloon_systems", "body", "booktools", "cable",
     "cable_catenary", "cable_difference", "cable_environment", "cable_links", "cable_results",
-    "cases", "cli", "comparison", "deck_schemas", "derivatives", "diagnostics", "explanations",
+    "calibrations", "cases", "cli", "comparison", "deck_schemas", "derivatives", "diagnostics", "explanations",
     "flighttest", "highalt", "hull", "langley", "mass", "mass_steps", "oscillation", "published",
     "r1_inputs", "sinusoid_fit",
     "reproductions", "scorecard", "shapes", "sizing", "sizing_rules", "tail_derivatives",

@@ -125,10 +125,13 @@ def test_unknown_format_is_a_usage_error():
 # ----------------------------------------------------------------------------- scorecard
 
 
+HEADLINE = "independent and held-out rows (the headline), per report"
+
+
 def test_scorecard_prints_rows_and_counts():
     code, text = run("scorecard", "--report", "R1", "--table", "I")
     assert code == 0
-    assert "status counts per report" in text and "exact" in text
+    assert HEADLINE in text and "every row, per basis" in text and "exact" in text
 
 
 def test_scorecard_json_has_rows_and_summary():
@@ -136,25 +139,37 @@ def test_scorecard_json_has_rows_and_summary():
     data = json.loads(text)
     assert code == 0
     assert len(data["scorecard"]) == len(sc.scorecard("R1", "wind"))
-    counts = data["status counts per report"][0]
-    assert counts["report"] == "R1" and counts["total"] == len(data["scorecard"])
+    counts = data[HEADLINE][0]
+    predictions = [r for r in data["scorecard"] if r["basis"] in sc.HEADLINE_BASES]
+    assert counts["report"] == "R1" and counts["total"] == len(predictions)
 
 
-def test_scorecard_summary_only_csv():
-    code, text = run("scorecard", "--report", "R1", "--summary-only", "--format", "csv")
-    df = pd.read_csv(io.StringIO(text))
-    assert code == 0 and list(df.columns[:2]) == ["report", "exact"]
+def test_scorecard_summary_only_json():
+    code, text = run("scorecard", "--report", "R1", "--summary-only", "--format", "json")
+    data = json.loads(text)
+    assert code == 0 and set(data) == {HEADLINE, "every row, per basis"}
+    assert list(data[HEADLINE][0])[:2] == ["report", "exact"]
 
 
-def test_scorecard_check_fails_on_a_row_outside_tolerance(monkeypatch):
-    bad = pd.DataFrame([{
-        "report": "R9", "table": "X", "item": "deliberately wrong", "published": 1.0,
-        "computed": 2.0, "unit": "", "tolerance": 0.01, "explanation": "", "rel_error": 1.0,
-        "status": "off", "within": False,
-    }])
-    monkeypatch.setattr(sc, "scorecard", lambda report=None, table=None: bad)
-    code, text = run("scorecard", "--check", "--outside")
-    assert code == 1 and "deliberately wrong" in text
+def test_scorecard_check_fails_on_drift(monkeypatch, capsys):
+    moved = sc.scorecard("R4", "1").assign(computed=lambda d: d["computed"] * 1.01)
+    monkeypatch.setattr(sc, "scorecard", lambda report=None, table=None: moved)
+    code, _ = run("scorecard", "--report", "R4", "--table", "1", "--check")
+    err = capsys.readouterr().err
+    assert code == 1 and "left its baseline" in err and "--update-baseline" in err
+
+
+def test_scorecard_check_passes_on_the_baseline():
+    code, _ = run("scorecard", "--report", "R4", "--check", "--summary-only")
+    assert code == 0
+
+
+def test_update_baseline_rewrites_whole_reports(monkeypatch, tmp_path, capsys):
+    calls = []
+    monkeypatch.setattr(sc, "write_baseline", lambda report=None: calls.append(report) or [tmp_path / "R4.csv"])
+    assert run("scorecard", "--update-baseline", "--report", "R4")[0] == 0
+    assert calls == ["R4"] and "wrote" in capsys.readouterr().err
+    assert run("scorecard", "--update-baseline", "--table", "1")[0] == 2
 
 
 def test_scorecard_unknown_report(capsys):

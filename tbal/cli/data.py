@@ -153,30 +153,40 @@ def add_atmosphere(sub: argparse._SubParsersAction) -> None:
 def _cmd_scorecard(args: argparse.Namespace, out: IO[str]) -> int:
     from .. import scorecard
 
+    if args.update_baseline:
+        if args.table is not None:
+            print("tbal scorecard: --update-baseline rewrites whole reports; drop --table",
+                  file=sys.stderr)
+            return 2
+        for path in scorecard.write_baseline(args.report):
+            print(f"tbal scorecard: wrote {path}", file=sys.stderr)
+        return 0
     card = scorecard.scorecard(args.report, args.table)
     counts = scorecard.summary(card)
-    shown = card if not args.outside else card[~card["within"]]
+    shown = card if not args.outside else scorecard.outside_agreement(card)
     columns = ["report", "table", "item", "published", "computed", "unit",
-               "rel_error", "tolerance", "status", "within"]
+               "rel_error", "tolerance", "status", "within", "basis"]
     if args.explanations:
-        columns.append("explanation")
+        columns += ["explanation", "calibration"]
     rows = shown.loc[:, columns]
     if args.format == "table":
         rows = rows.assign(rel_error=(100 * rows["rel_error"]).round(3),
                            tolerance=100 * rows["tolerance"])
         rows = rows.rename(columns={"rel_error": "error_%", "tolerance": "tolerance_%"})
+    sections = {"independent and held-out rows (the headline), per report": counts.reset_index(),
+                "every row, per basis": scorecard.headline(card).round(1).reset_index()}
     if args.summary_only:
-        emit(counts, args.format, out, index=True)
+        emit_sections(sections, args.format, out)
     else:
-        emit_sections(
-            {"scorecard": rows, "status counts per report": counts.reset_index()},
-            args.format,
-            out,
-        )
-    outside = int((~card["within"]).sum())
-    if args.check and outside:
-        print(f"tbal scorecard: {outside} of {len(card)} rows outside tolerance", file=sys.stderr)
-        return 1
+        emit_sections({"scorecard": rows, **sections}, args.format, out)
+    if args.check:
+        bad = scorecard.regressions(card, args.report, args.table)
+        if not bad.empty:
+            for r in bad.itertuples():
+                print(f"tbal scorecard: {r.report} {r.table} {r.item}: {r.problem}", file=sys.stderr)
+            print(f"tbal scorecard: {len(bad)} rows left the committed baseline "
+                  "(tbal scorecard --update-baseline records a reviewed change)", file=sys.stderr)
+            return 1
     return 0
 
 
@@ -194,16 +204,24 @@ def add_scorecard(sub: argparse._SubParsersAction) -> None:
         "published vs computed numbers of every reproduced table, with status counts per report",
         "tbal scorecard\n"
         "tbal scorecard --report R1 --table I --format csv\n"
-        "tbal scorecard --summary-only --check",
+        "tbal scorecard --summary-only --check\n"
+        "tbal scorecard --update-baseline --report R3",
         _cmd_scorecard,
     )
     p.add_argument("--report", help="only this report, e.g. R1")
     p.add_argument("--table", help="only this table id, e.g. I or XII")
-    p.add_argument("--outside", action="store_true", help="list only rows outside tolerance")
+    p.add_argument("--outside", action="store_true",
+                   help="list only rows outside the agreement the book asserts for them")
     p.add_argument("--explanations", action="store_true", help="add the explanation column")
     p.add_argument("--summary-only", action="store_true", help="print only the status counts")
     p.add_argument(
-        "--check", action="store_true", help="exit with status 1 if any row is outside tolerance"
+        "--check", action="store_true",
+        help="exit with status 1 if any row left the committed baseline (moved, appeared, "
+             "vanished or got worse)",
+    )
+    p.add_argument(
+        "--update-baseline", action="store_true",
+        help="rewrite the committed baseline from the current computation (whole reports)",
     )
 
 
