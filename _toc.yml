@@ -36,5 +36,6 @@ parts:
   - caption: "Results"
     chapters:
       - file: book/scorecard
+      - file: book/calibrations
       - file: book/errata
       - file: book/references

@@ -53,6 +53,8 @@ from .tethers import nolaro_elongation as nolaro_elongation
 from .tethers import amgal_sizes as amgal_sizes
 from .tethers import amgal as amgal
 from .cable import DEFAULT_STEP_FT as DEFAULT_STEP_FT
+from .cable import MAX_STEPS as MAX_STEPS
+from .cable import MIN_STEPS as MIN_STEPS
 from .cable import DEFAULT_CD as DEFAULT_CD
 from .cable import PROFILE_COLUMNS as PROFILE_COLUMNS
 from .cable import CableSolution as CableSolution
@@ -83,6 +85,10 @@ from .weights import WeightBreakdown as WeightBreakdown
 from .weights import unit_fabric_weight as unit_fabric_weight
 from .weights import balloon_weight as balloon_weight
 from .aero import CONDITIONS as CONDITIONS
+from .aero import ALPHA_ENVELOPE_DEG as ALPHA_ENVELOPE_DEG
+from .aero import TrimModel as TrimModel
+from .aero import trim_model as trim_model
+from .aero import extrapolation_notes as extrapolation_notes
 from .aero import CoefficientFit as CoefficientFit
 from .aero import AeroLoads as AeroLoads
 from .aero import dynamic_pressure as dynamic_pressure
@@ -102,6 +108,8 @@ from .sizing import systems as systems
 from .sizing import StaticSolution as StaticSolution
 from .sizing import static_solution as static_solution
 from .sizing import minimum_static_volume as minimum_static_volume
+from .sizing import SizingResult as SizingResult
+from .sizing import size as size
 from .sizing import amgal_size_ranges as amgal_size_ranges
 from .sizing_rules import tether_kind_checked as tether_kind_checked
 from .sizing_rules import design_inputs as design_inputs
@@ -257,6 +265,8 @@ from .tethered import printout_case as printout_case
 from .tethered import link_convergence as link_convergence
 from .tethered import lateral_lag_deg as lateral_lag_deg
 from .tethered import confluence_offset_ne as confluence_offset_ne
+from .tethered.simulation import MAX_OUTPUT_POINTS as MAX_OUTPUT_POINTS
+from .tethered.simulation import MAX_DURATION_S as MAX_DURATION_S
 from .tethered.simulation import Gust as Gust
 from .tethered.simulation import GustSequence as GustSequence
 from .tethered.simulation import LATERAL_DAMPING_DERIVATIVES as LATERAL_DAMPING_DERIVATIVES

@@ -18,6 +18,19 @@ trim angles of R1 Table VI (Figure 24's equilibrium pitch angles):
 
 The trim angle is a function of the indicated (sea-level equivalent)
 airspeed alone (R1 Fig. 24), interpolated linearly in the Table VI points.
+
+Beyond the Table VI points (below 10 knots IAS or above 51 knots for the BJ,
+outside 35-45.6 knots for the Vee) the trim comes from a pitching-moment
+balance: a static restoring moment ``K (α − α₀)`` against an aerodynamic moment
+``q C (α∞ − α)`` gives ``α = (α₀ V_c² + α∞ V²) / (V² + V_c²)`` with ``V`` the
+indicated airspeed (q ∝ V²) and ``V_c² ∝ K / C``.  Its three constants are a
+least-squares fit to the BJ's ten trims (residuals below 0.12°); the Vee's two
+trims fix its α₀ and α∞ with the BJ's ``V_c``.  The model is shifted to pass
+through the last tabulated point, so the trim is continuous and unchanged
+inside the table.  The coefficient lines and parabola are likewise used beyond
+their fitted angles, inside :data:`ALPHA_ENVELOPE_DEG`.  Every result that
+relies on either extrapolation says so (:func:`extrapolation_notes`,
+``AeroLoads.extrapolated``).
 """
 
 from __future__ import annotations
@@ -37,6 +50,10 @@ from .validation import check_array, scalar_or_array
 
 __all__ = [
     "CONDITIONS",
+    "ALPHA_ENVELOPE_DEG",
+    "TrimModel",
+    "trim_model",
+    "extrapolation_notes",
     "CoefficientFit",
     "AeroLoads",
     "dynamic_pressure",
@@ -51,6 +68,9 @@ __all__ = [
 
 #: wind conditions of R1: survival = 1.3 x operational.
 CONDITIONS: tuple[str, ...] = ("survival", "operational")
+#: angles of attack (deg) over which the coefficient fits are used, extrapolated
+#: beyond their data (small-angle lift line, drag parabola).
+ALPHA_ENVELOPE_DEG: tuple[float, float] = (0.0, 25.0)
 
 #: which shape's trim curve / coefficients stand in where R1 gives none.
 _TRIM_SOURCE = {"vee": "vee", "bj": "bj", "gac1649_thin": "bj", "gac1649_thick": "bj"}
@@ -131,10 +151,104 @@ def trim_points(shape: str) -> pd.DataFrame:
     return _trim_table(_TRIM_SOURCE[get_shape(shape).name]).copy()
 
 
+@dataclass(frozen=True)
+class TrimModel:
+    """Pitching-moment-balance trim ``α(V) = (α₀ V_c² + α∞ V²) / (V² + V_c²)`` of one shape.
+
+    Attributes
+    ----------
+    shape : str
+        Shape whose Table VI trims the model was fitted to.
+    alpha0_deg, alpha_inf_deg : float
+        Trim in calm air and at very high airspeed, deg.
+    v_c_knots : float
+        Indicated airspeed where the aerodynamic moment equals the static one, knots.
+    ias_min_knots, ias_max_knots : float
+        Range of the tabulated trims, knots (inside it the table is interpolated).
+    """
+
+    shape: str
+    alpha0_deg: float
+    alpha_inf_deg: float
+    v_c_knots: float
+    ias_min_knots: float
+    ias_max_knots: float
+
+    def model_deg(self, ias_knots: ArrayLike) -> np.ndarray:
+        """The moment-balance trim at an indicated airspeed (not anchored to the table).
+
+        Parameters
+        ----------
+        ias_knots : float or array_like
+            Indicated airspeed, knots (≥ 0).
+
+        Returns
+        -------
+        ndarray
+            Trim angle, deg.
+        """
+        v2 = np.asarray(ias_knots, dtype=float) ** 2
+        c2 = self.v_c_knots**2
+        return (self.alpha0_deg * c2 + self.alpha_inf_deg * v2) / (v2 + c2)
+
+
+def _model_columns(v: np.ndarray, v_c: float) -> np.ndarray:
+    c2 = v_c * v_c
+    return np.column_stack([c2 / (v * v + c2), v * v / (v * v + c2)])
+
+
+@lru_cache(maxsize=None)
+def _trim_model(source: str) -> TrimModel:
+    bj = _trim_table("bj")
+    vb, ab = bj["ias_knots"].to_numpy(), bj["alpha_deg"].to_numpy()
+    # V_c from the BJ's ten trims: for each V_c, α₀ and α∞ are linear least squares
+    def sse(v_c: float) -> float:
+        x = _model_columns(vb, v_c)
+        coef = np.linalg.lstsq(x, ab, rcond=None)[0]
+        return float(np.sum((x @ coef - ab) ** 2))
+
+    grid = np.linspace(5.0, 120.0, 231)
+    j = int(np.argmin([sse(g) for g in grid]))
+    from scipy.optimize import minimize_scalar
+
+    v_c = float(minimize_scalar(sse, bounds=(grid[max(j - 1, 0)], grid[min(j + 1, 230)]),
+                                method="bounded", options={"xatol": 1e-8}).x)
+    pts = _trim_table(source)
+    v, a = pts["ias_knots"].to_numpy(), pts["alpha_deg"].to_numpy()
+    a0, ainf = np.linalg.lstsq(_model_columns(v, v_c), a, rcond=None)[0]
+    return TrimModel(source, float(a0), float(ainf), v_c, float(v.min()), float(v.max()))
+
+
+def trim_model(shape: str) -> TrimModel:
+    """The moment-balance trim model used beyond a shape's Table VI points.
+
+    Parameters
+    ----------
+    shape : str
+        Shape name (the GAC No. 1649 shapes use the BJ's model).
+
+    Returns
+    -------
+    TrimModel
+    """
+    return _trim_model(_TRIM_SOURCE[get_shape(shape).name])
+
+
+def _ias(altitude_ft: ArrayLike, condition: str, wind_knots: ArrayLike | None) -> np.ndarray:
+    v = design_wind_knots(altitude_ft, condition) if wind_knots is None else check_array(
+        wind_knots, "wind_knots", 0.0, np.inf, unit="knots")
+    return np.asarray(atmosphere.indicated_airspeed(v, altitude_ft), dtype=float)
+
+
 def trim_angle_deg(
     shape: str, altitude_ft: ArrayLike, condition: str = "survival", wind_knots: ArrayLike | None = None
 ) -> float | np.ndarray:
     """Equilibrium angle of attack at a design wind (R1 Table VI / Fig. 24).
+
+    Inside the tabulated indicated airspeeds the Table VI points are
+    interpolated linearly; beyond them the moment-balance model of
+    :func:`trim_model` is used, shifted to the last tabulated point (flagged
+    by :func:`extrapolation_notes`).
 
     Parameters
     ----------
@@ -145,24 +259,80 @@ def trim_angle_deg(
     condition : {"survival", "operational"}
         Wind condition (ignored when ``wind_knots`` is given).
     wind_knots : float or array_like, optional
-        True wind speed, knots; default the R1 design wind of ``condition``.
+        True wind speed, knots (≥ 0); default the R1 design wind of ``condition``.
 
     Returns
     -------
     float or ndarray
         Trim angle of attack, deg.
-
-    Raises
-    ------
-    ValueError
-        If the indicated airspeed lies outside the tabulated trim points.
     """
-    pts = _trim_table(_TRIM_SOURCE[get_shape(shape).name])
-    v = design_wind_knots(altitude_ft, condition) if wind_knots is None else wind_knots
-    ias = np.asarray(atmosphere.indicated_airspeed(v, altitude_ft), dtype=float)
-    lo, hi = float(pts["ias_knots"].iloc[0]), float(pts["ias_knots"].iloc[-1])
-    check_array(ias, "indicated airspeed", lo * (1 - 1e-9), hi * (1 + 1e-9), unit="knots")
-    return scalar_or_array(np.interp(ias, pts["ias_knots"], pts["alpha_deg"]), ias)
+    name = _TRIM_SOURCE[get_shape(shape).name]
+    pts = _trim_table(name)
+    ias = _ias(altitude_ft, condition, wind_knots)
+    m = _trim_model(name)
+    xs, ys = pts["ias_knots"].to_numpy(), pts["alpha_deg"].to_numpy()
+    alpha = np.interp(ias, xs, ys)
+    lo_fix = ys[0] - m.model_deg(xs[0])
+    hi_fix = ys[-1] - m.model_deg(xs[-1])
+    alpha = np.where(ias < xs[0], m.model_deg(ias) + lo_fix, alpha)
+    alpha = np.where(ias > xs[-1], m.model_deg(ias) + hi_fix, alpha)
+    return scalar_or_array(alpha, ias)
+
+
+def _span(x: np.ndarray) -> str:
+    lo, hi = float(np.min(x)), float(np.max(x))
+    return f"{lo:.4g}" if np.isclose(lo, hi) else f"{lo:.4g} to {hi:.4g}"
+
+
+def extrapolation_notes(
+    shape: str, altitude_ft: ArrayLike, condition: str = "survival",
+    wind_knots: ArrayLike | None = None, alpha_deg: ArrayLike | None = None,
+) -> tuple[str, ...]:
+    """Why a trim or coefficient at these inputs relies on extrapolation, if it does.
+
+    Parameters
+    ----------
+    shape : str
+        Shape name.
+    altitude_ft : float or array_like
+        Altitude, ft.
+    condition : {"survival", "operational"}
+        Wind condition (ignored when ``wind_knots`` is given).
+    wind_knots : float or array_like, optional
+        True wind speed, knots; default the R1 design wind.
+    alpha_deg : float or array_like, optional
+        Angle of attack used, deg; default the trim angle.
+
+    Returns
+    -------
+    tuple of str
+        Empty when every value lies inside R1's data; otherwise one sentence
+        per model extrapolated (trim beyond Table VI, coefficients beyond the
+        back-calculated angles).
+    """
+    name = get_shape(shape).name
+    notes = []
+    m = trim_model(name)
+    ias = np.atleast_1d(_ias(altitude_ft, condition, wind_knots))
+    tol = 1e-9 * m.ias_max_knots
+    out = ias[(ias < m.ias_min_knots - tol) | (ias > m.ias_max_knots + tol)]
+    if alpha_deg is None:
+        if out.size:
+            notes.append(
+                f"trim angle extrapolated by the moment-balance model: indicated airspeed "
+                f"{_span(out)} knots outside R1 Table VI's {m.ias_min_knots:.4g} to "
+                f"{m.ias_max_knots:.4g} knots ({m.shape} trims)")
+        a = np.atleast_1d(np.asarray(trim_angle_deg(name, altitude_ft, condition, wind_knots)))
+    else:
+        a = np.atleast_1d(np.asarray(alpha_deg, dtype=float))
+    f = fit(name)
+    bad = a[(a < f.alpha_min_deg - 0.05) | (a > f.alpha_max_deg + 0.05)]
+    if bad.size:
+        notes.append(
+            f"C_L and C_D extrapolated: angle of attack {_span(bad)} deg outside the "
+            f"{f.alpha_min_deg:.4g} to {f.alpha_max_deg:.4g} deg back-calculated from "
+            f"R1 Table XII ({f.source} loads)")
+    return tuple(notes)
 
 
 def coefficient_points() -> pd.DataFrame:
@@ -226,9 +396,18 @@ class CoefficientFit:
     cd: tuple[float, ...]
 
     def _alpha(self, alpha_deg: ArrayLike) -> np.ndarray:
-        # the data are printed to 0.1°: allow half a tenth beyond the fitted range
-        return check_array(alpha_deg, "alpha_deg", self.alpha_min_deg - 0.05,
-                           self.alpha_max_deg + 0.05, unit="deg")
+        # the fits are used beyond their data inside the stated envelope (flagged by
+        # extrapolation_notes); beyond it the straight-line lift has no basis
+        lo, hi = ALPHA_ENVELOPE_DEG
+        a = check_array(alpha_deg, "alpha_deg", -np.inf, np.inf, unit="deg")
+        if np.any((a < lo) | (a > hi)):
+            bad = float(a[(a < lo) | (a > hi)].ravel()[0])
+            raise ValueError(
+                f"angle of attack must be in [{lo:g}, {hi:g}] deg, the envelope of the "
+                f"{self.shape} coefficient model (R1 data {self.alpha_min_deg:g} to "
+                f"{self.alpha_max_deg:g} deg); got {bad:g} deg: the wind is outside "
+                f"what the extrapolated trim supports")
+        return a
 
     def lift_coefficient(self, alpha_deg: ArrayLike) -> float | np.ndarray:
         """Lift coefficient on ∀^(2/3) at an angle of attack.
@@ -236,7 +415,8 @@ class CoefficientFit:
         Parameters
         ----------
         alpha_deg : float or array_like
-            Angle of attack, deg, within the data range.
+            Angle of attack, deg, in :data:`ALPHA_ENVELOPE_DEG` (extrapolated
+            beyond the data range).
 
         Returns
         -------
@@ -252,7 +432,8 @@ class CoefficientFit:
         Parameters
         ----------
         alpha_deg : float or array_like
-            Angle of attack, deg, within the data range.
+            Angle of attack, deg, in :data:`ALPHA_ENVELOPE_DEG` (extrapolated
+            beyond the data range).
 
         Returns
         -------
@@ -307,7 +488,8 @@ def coefficients(shape: str, alpha_deg: ArrayLike) -> tuple[Any, Any]:
     shape : str
         Shape name.
     alpha_deg : float or array_like
-        Angle of attack, deg, within the shape's data range.
+        Angle of attack, deg, in :data:`ALPHA_ENVELOPE_DEG` (beyond the
+        shape's data the fits are extrapolated: see :func:`extrapolation_notes`).
 
     Returns
     -------
@@ -317,7 +499,7 @@ def coefficients(shape: str, alpha_deg: ArrayLike) -> tuple[Any, Any]:
     Raises
     ------
     ValueError
-        If α is outside the coefficient data.
+        If α is outside :data:`ALPHA_ENVELOPE_DEG`.
     """
     f = fit(get_shape(shape).name)
     return f.lift_coefficient(alpha_deg), f.drag_coefficient(alpha_deg)
@@ -337,6 +519,9 @@ class AeroLoads:
         Lift and drag coefficients on ∀^(2/3).
     lift_lb, drag_lb : float or ndarray
         Aerodynamic lift and drag, lb.
+    extrapolation : tuple of str
+        Why the trim or coefficients rely on extrapolation beyond R1's data
+        (empty when they do not).
     """
 
     q_lb_ft2: Any
@@ -345,6 +530,12 @@ class AeroLoads:
     cd: Any
     lift_lb: Any
     drag_lb: Any
+    extrapolation: tuple[str, ...] = ()
+
+    @property
+    def extrapolated(self) -> bool:
+        """True when the loads rely on the trim or coefficient model beyond R1's data."""
+        return bool(self.extrapolation)
 
 
 def loads(
@@ -375,6 +566,7 @@ def loads(
     Returns
     -------
     AeroLoads
+        With ``extrapolation`` naming any model used beyond R1's data.
     """
     vol = check_array(volume_ft3, "volume_ft3", 0.0, np.inf, lo_open=True, unit="ft³")
     v = design_wind_knots(altitude_ft, condition) if wind_knots is None else wind_knots
@@ -390,4 +582,5 @@ def loads(
         cd=cd,
         lift_lb=scalar_or_array(np.asarray(cl) * ref, like),
         drag_lb=scalar_or_array(np.asarray(cd) * ref, like),
+        extrapolation=extrapolation_notes(shape, altitude_ft, condition, v, alpha_deg),
     )

@@ -63,7 +63,13 @@ class SystemSummary:
     weights : WeightBreakdown
         The App. II weight breakdown.
     issues : tuple of str
-        Why the system does not work, if it does not (empty when it does).
+        The engineering checks the system fails (empty when it passes them):
+        a tether strong enough for SF × survival tension, static lift carrying
+        the vertical tether, the operational cable reaching the ground with its
+        top and bottom tension within breaking strength / SF.
+    extrapolation : tuple of str
+        Why the trim, coefficients or weights rely on extrapolation beyond
+        R1's data (empty when they do not).
     """
 
     shape: str
@@ -89,11 +95,22 @@ class SystemSummary:
     cable: cable.CableSolution | None = field(repr=False)
     weights: WeightBreakdown = field(repr=False)
     issues: tuple[str, ...] = ()
+    extrapolation: tuple[str, ...] = ()
 
     @property
     def feasible(self) -> bool:
-        """True when the system floats its tether statically and in the operational wind."""
+        """True when the system passes every check of ``issues``."""
         return not self.issues
+
+    @property
+    def reasons(self) -> tuple[str, ...]:
+        """The failed checks (the same as ``issues``)."""
+        return self.issues
+
+    @property
+    def extrapolated(self) -> bool:
+        """True when a model is used beyond R1's data (see ``extrapolation``)."""
+        return bool(self.extrapolation)
 
     def to_frame(self) -> pd.DataFrame:
         """The R1 Table XII row (with the Table XIV cable end values).
@@ -175,14 +192,17 @@ def system(
     Returns
     -------
     SystemSummary
-        With ``issues`` naming what fails (no tether strong enough, no net
-        static lift, static lift below the tether weight, a cable that turns
-        horizontal) instead of raising.
+        With ``issues`` naming the checks that fail (no tether strong enough,
+        a listed Amgal size short of SF × survival tension, static lift below
+        the tether weight, an operational cable that turns horizontal or whose
+        tension exceeds breaking strength / SF) and ``extrapolation`` naming
+        any model used beyond R1's data.
 
     Raises
     ------
     ValueError
-        For bad inputs (volume, payload, altitude, unknown shape or tether).
+        For bad inputs (volume, payload, altitude, unknown shape or tether),
+        and when the balloon has no net static lift (nothing to tether).
     """
     s = get_shape(shape)
     kind = tether_kind_checked(tether_kind)
@@ -199,6 +219,11 @@ def system(
     l_s = gross - w_b - pay
     surv = aero.loads(s.name, vol, h, "survival")
     oper = aero.loads(s.name, vol, h, "operational")
+    if l_s <= 0.0:
+        raise ValueError(
+            f"no net static lift: the {vol:,.0f} ft³ {s.name} lifts {gross:,.0f} lb gross at "
+            f"{h:,.0f} ft, less than its {w_b:,.0f} lb weight and the {pay:,.0f} lb payload "
+            f"(L_S = {l_s:,.0f} lb); use a larger volume_ft3 or a smaller payload_lb")
     ln_s = l_s + float(surv.lift_lb)
     t_s = float(np.hypot(ln_s, surv.drag_lb))
     ln_o = l_s + float(oper.lift_lb)
@@ -215,20 +240,21 @@ def system(
     else:
         tether = tethers.nolaro(req) if kind == "nolaro" else tethers.amgal(float(strength))
         w_t = float(wt) * h
+        if tether.breaking_strength_lb < req * (1.0 - 1e-9):
+            issues.append(
+                f"the {tether.breaking_strength_lb:,.0f} lb tether is "
+                f"{1.0 - tether.breaking_strength_lb / req:.1%} short of SF × survival tension "
+                f"= {sf:g} × {t_s:,.0f} = {req:,.0f} lb (amgal_shortfall = {short:g})")
     excess = (l_s - w_t) / (gross - l_s + w_t) if np.isfinite(w_t) else -1.0
-    if l_s <= 0.0:
-        issues.append(f"no net static lift: L_S = {l_s:,.0f} lb")
-    elif w_t > l_s:
+    if w_t > l_s:
         issues.append(
             f"net static lift {l_s:,.0f} lb cannot carry the {w_t:,.0f} lb vertical tether"
         )
     sol = None
-    if solve_cable and tether is not None and ln_o > 0.0:
-        sol = cable.solve(tether, h, ln_o, float(oper.drag_lb))
-        if not sol.reached_ground:
-            issues.append(
-                f"operational cable turns horizontal at {sol.horizontal_at_ft:,.0f} ft"
-            )
+    if solve_cable and tether is not None and ln_o > 0.0 and h > 0.0:  # no cable at 0 ft
+        sol = cable.solve(tether, h, ln_o, float(oper.drag_lb), safety_factor=sf)
+        issues.extend(f"operational cable: {r}" for r in sol.reasons)
+    notes = tuple(dict.fromkeys(surv.extrapolation + oper.extrapolation + wb.extrapolation))
     return SystemSummary(
         shape=s.name, tether_kind=kind, volume_ft3=vol, helium_volume_ft3=he_vol,
         altitude_ft=h, payload_lb=pay, gross_static_lift_lb=gross, balloon_weight_lb=w_b,
@@ -237,7 +263,7 @@ def system(
         total_lift_operational_lb=ln_o, tension_operational_lb=t_o,
         safety_factor=sf, required_breaking_strength_lb=req, tether=tether,
         vertical_tether_weight_lb=w_t, excess_buoyancy=float(excess), cable=sol,
-        weights=wb, issues=tuple(issues),
+        weights=wb, issues=tuple(issues), extrapolation=notes,
     )
 
 
@@ -275,7 +301,8 @@ def systems(
     -------
     pandas.DataFrame
         One row per design: the Table XII columns, ``excess_buoyancy``,
-        ``feasible`` and the cable end values (NaN where no cable was solved).
+        ``feasible`` (the checks of :func:`system`), ``extrapolated`` and the
+        cable end values (NaN where no cable was solved).
     """
     s = get_shape(shape)
     kind = tether_kind_checked(tether_kind)
@@ -297,7 +324,7 @@ def systems(
     t_o = np.hypot(ln_o, oper.drag_lb)
     req = safety_factor(kind) * t_s
     strength, dia, wt = sized_tether(kind, req, short)
-    w_t = wt * h
+    w_t = np.where(np.isfinite(wt), np.where(np.isfinite(wt), wt, 0.0) * h, np.inf)
     has_tether = np.isfinite(strength)
     static_ok = (l_s > 0.0) & (w_t <= l_s)
     df = pd.DataFrame({
@@ -316,7 +343,7 @@ def systems(
                 "cable_bottom_tension_lb", "cable_weight_lb"):
         df[col] = np.nan
     df["cable_reached_ground"] = False
-    solvable = has_tether & (ln_o > 0.0)
+    solvable = has_tether & (ln_o > 0.0) & (h > 0.0)
     if solve_cable and solvable.any():
         idx = np.flatnonzero(solvable)
         tl = [tethers.Tether(name=kind, breaking_strength_lb=float(strength[i]),
@@ -329,7 +356,16 @@ def systems(
         df.loc[idx, "cable_bottom_tension_lb"] = batch.bottom_tension_lb
         df.loc[idx, "cable_weight_lb"] = batch.tether_weight_lb
         df.loc[idx, "cable_reached_ground"] = batch.reached_ground
-    df["feasible"] = has_tether & static_ok & (df["cable_reached_ground"] | (not solve_cable))
+    allowed = np.where(has_tether, strength, 0.0) / safety_factor(kind)
+    strong = has_tether & (strength >= req * (1.0 - 1e-9))
+    if solve_cable and h > 0.0:
+        cable_ok = df["cable_reached_ground"].to_numpy(bool) & (
+            np.hypot(ln_o, oper.drag_lb) <= allowed) & ~(
+            df["cable_bottom_tension_lb"].to_numpy(float) > allowed)
+    else:
+        cable_ok = np.ones(len(df), dtype=bool)
+    df["feasible"] = strong & static_ok & cable_ok
+    df["extrapolated"] = bool(surv.extrapolation or oper.extrapolation or wb.extrapolation)
     df.insert(0, "shape", s.name)
     df.insert(1, "altitude_ft", h)
     return df

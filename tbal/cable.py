@@ -68,6 +68,8 @@ from .validation import check_array, check_range
 
 __all__ = [
     "DEFAULT_STEP_FT",
+    "MAX_STEPS",
+    "MIN_STEPS",
     "DEFAULT_CD",
     "PROFILE_COLUMNS",
     "CableSolution",
@@ -84,6 +86,15 @@ __all__ = [
 
 #: R1 Table XIII step, ft.
 DEFAULT_STEP_FT: float = 200.0
+#: default cap on the steps over a cable's height (height / step_ft); raise it with
+#: ``max_steps`` to go finer deliberately (about 0.1 ms per step and cable).
+MAX_STEPS: int = 10_000
+#: fewest steps over the height: a coarser step is not a solution of the scheme.
+MIN_STEPS: int = 10
+#: the longest cable tried may be this many times the steps over the height.
+_LENGTH_STEPS_FACTOR = 10
+#: a top force closer to horizontal than this (rad) has no tethered equilibrium.
+_MIN_TOP_ANGLE_RAD = 1e-9
 
 Profile = Callable[[np.ndarray], ArrayLike]
 
@@ -156,24 +167,64 @@ class _Cases:
         return int(self.top.size)
 
 
-def _cases(diameter, weight, top, lift, drag, step, ground, max_length, cd) -> _Cases:
+def _check_steps(t: np.ndarray, gr: np.ndarray, st: np.ndarray, ml: np.ndarray,
+                 max_steps: int) -> None:
+    """Refuse, before anything is allocated, steps too coarse or too many for the height."""
+    height = t - gr
+    n = height / st
+    if np.any(n < MIN_STEPS):
+        j = int(np.argmin(n))
+        raise ValueError(
+            f"step_ft must be at most 1/{MIN_STEPS} of the cable height, "
+            f"{height[j] / MIN_STEPS:g} ft for the {height[j]:g} ft height; got {st[j]:g} ft")
+    if np.any(n > max_steps):
+        j = int(np.argmax(n))
+        raise ValueError(
+            f"step_ft = {st[j]:g} ft gives {n[j]:,.0f} steps over the {height[j]:g} ft height, "
+            f"above the cap max_steps = {max_steps:,}: use step_ft >= "
+            f"{height[j] / max_steps:g} ft, or pass a larger max_steps to go finer deliberately")
+    total = ml / st
+    if np.any(total > _LENGTH_STEPS_FACTOR * max_steps + MIN_STEPS):
+        j = int(np.argmax(total))
+        raise ValueError(
+            f"max_length_ft / step_ft = {total[j]:,.0f} steps, above the cap "
+            f"{_LENGTH_STEPS_FACTOR} × max_steps = {_LENGTH_STEPS_FACTOR * max_steps:,}: "
+            f"shorten max_length_ft or pass a larger max_steps deliberately")
+
+
+def _cases(diameter, weight, top, lift, drag, step, ground, max_length, cd,
+           max_steps: int = MAX_STEPS) -> _Cases:
     diameter = _positive(diameter, "diameter_ft", "ft")
     weight = _positive(weight, "weight_lb_per_ft", "lb/ft")
     top = check_array(top, "top_altitude_ft", -349.0, 155_000.0, unit="ft")
     lift = _positive(lift, "lift_lb", "lb")
     drag = check_array(drag, "drag_lb", 0.0, np.inf, hi_open=True, unit="lb")
-    step = _positive(DEFAULT_STEP_FT if step is None else step, "step_ft", "ft")
     ground = check_array(ground, "ground_altitude_ft", -349.0, 155_000.0, unit="ft")
+    if step is None:  # 200 ft, or MIN_STEPS steps over a lower cable
+        step = np.minimum(DEFAULT_STEP_FT, np.maximum(np.asarray(top) - ground, 0.0) / MIN_STEPS)
+        step = np.where(step > 0.0, step, DEFAULT_STEP_FT)
+    step = _positive(step, "step_ft", "ft")
     check_range(cd, "cd", 0.0, 10.0)
     arrays = np.broadcast_arrays(diameter, weight, top, lift, drag, step, ground)
     arrays = [np.ascontiguousarray(a, dtype=float).ravel() for a in arrays]
     d, w, t, li, dr, st, gr = arrays
+    if t.size == 0:
+        raise ValueError("no cables to solve: the cable arrays are empty")
     if np.any(t <= gr):
         raise ValueError("top_altitude_ft must lie above ground_altitude_ft")
+    if np.any(np.arctan2(li, dr) < _MIN_TOP_ANGLE_RAD):
+        j = int(np.argmin(np.arctan2(li, dr)))
+        raise ValueError(
+            f"drag_lb = {dr[j]:g} lb against lift_lb = {li[j]:g} lb pulls the cable top "
+            f"horizontal: there is no tethered equilibrium (lift/drag must exceed "
+            f"{_MIN_TOP_ANGLE_RAD:g})")
     if max_length is None:
         ml = 10.0 * (t - gr) + 10.0 * st
     else:
         ml = np.broadcast_to(_positive(max_length, "max_length_ft", "ft"), t.shape).astype(float)
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+        raise ValueError(f"max_steps must be a positive integer, got {max_steps!r}")
+    _check_steps(t, gr, st, ml, int(max_steps))
     return _Cases(d, w, t, li, dr, st, gr, ml)
 
 
@@ -289,6 +340,13 @@ def _solution_from_run(run: _Run, c: _Cases, env: _Environment, j: int) -> Cable
     return CableSolution(prof, "difference", top, ground, float(h_end) if horiz else None)
 
 
+def _with_checks(sol: CableSolution, tether: Tether, safety_factor: float) -> CableSolution:
+    from dataclasses import replace
+
+    return replace(sol, breaking_strength_lb=float(tether.breaking_strength_lb),
+                   safety_factor=float(safety_factor))
+
+
 # --------------------------------------------------------------------------- ODE
 def _solve_ode(c: _Cases, env: _Environment, cd: float, rtol: float) -> CableSolution:
     th0, ph0, t0 = (float(v[0]) for v in _top_state(c, env))
@@ -367,6 +425,8 @@ def solve(
     ground_altitude_ft: float = 0.0,
     max_length_ft: float | None = None,
     rtol: float = 1e-10,
+    safety_factor: float = 1.0,
+    max_steps: int = MAX_STEPS,
 ) -> CableSolution:
     """Steady 3-D profile of a tether from a balloon down to the ground (R1 App. I).
 
@@ -394,26 +454,36 @@ def solve(
     method : {"difference", "ode"}
         R1's difference scheme, or the adaptive integration of the same equations.
     step_ft : float, optional
-        Cable length per step, ft (> 0); default 200 ft (Table XIII).  For
-        ``"ode"`` it sets the spacing of the profile rows only.
+        Cable length per step, ft (> 0); default 200 ft (Table XIII), or a tenth
+        of the height for cables under 2,000 ft.  For
+        ``"ode"`` it sets the spacing of the profile rows only.  At least
+        :data:`MIN_STEPS` and at most ``max_steps`` steps over the height.
     ground_altitude_ft : float
         Tether-site altitude, ft.
     max_length_ft : float, optional
         Longest cable to try, ft; default ten times the height.
     rtol : float
         Relative tolerance of the ``"ode"`` integration.
+    safety_factor : float
+        Factor of safety (≥ 1) of the tension checks in the result: top and
+        bottom tension must not exceed the tether's breaking strength over it.
+    max_steps : int
+        Cap on the steps over the height (default :data:`MAX_STEPS`), checked
+        before anything is allocated; raise it to go finer deliberately.
 
     Returns
     -------
     CableSolution
-        The profile, ending at the ground or where the cable turns horizontal.
+        The profile, ending at the ground or where the cable turns horizontal,
+        with its checks (``feasible``, ``reasons``).
 
     Raises
     ------
     ValueError
         For non-positive weight, diameter, lift or step, negative or non-finite
-        drag, a top at or below the ground, an unknown method, or a cable that
-        does not end within ``max_length_ft``.
+        drag, a top force with no equilibrium (drag overwhelming the lift), a
+        top at or below the ground, an unknown method, a step outside the caps,
+        or a cable that does not end within ``max_length_ft``.
     """
     if not isinstance(tether, Tether):
         raise ValueError(f"tether must be a tbal.tethers.Tether, got {tether!r}")
@@ -423,13 +493,14 @@ def solve(
                       ("drag_lb", drag_lb), ("ground_altitude_ft", ground_altitude_ft)):
         if np.ndim(val) != 0:
             raise ValueError(f"{name} must be a scalar (use solve_many for arrays)")
+    sf = check_range(safety_factor, "safety_factor", 1.0, 100.0)
     env = _environment(wind_fps, wind_direction_rad, density)
     c = _cases(tether.diameter_ft, tether.weight_lb_per_ft, top_altitude_ft, lift_lb, drag_lb,
-               step_ft, ground_altitude_ft, max_length_ft, cd)
+               step_ft, ground_altitude_ft, max_length_ft, cd, max_steps)
     if method == "ode":
         check_range(rtol, "rtol", 1e-13, 1e-3)
-        return _solve_ode(c, env, float(cd), float(rtol))
-    return _solution_from_run(_difference(c, env, float(cd)), c, env, 0)
+        return _with_checks(_solve_ode(c, env, float(cd), float(rtol)), tether, sf)
+    return _with_checks(_solution_from_run(_difference(c, env, float(cd)), c, env, 0), tether, sf)
 
 
 def solve_many(
@@ -446,6 +517,8 @@ def solve_many(
     ground_altitude_ft: ArrayLike = 0.0,
     max_length_ft: ArrayLike | None = None,
     profiles: bool = False,
+    safety_factor: float = 1.0,
+    max_steps: int = MAX_STEPS,
 ) -> CableBatch:
     """Many cables by the R1 difference scheme at once (vectorized over cables).
 
@@ -463,38 +536,50 @@ def solve_many(
     cd : float
         Cable drag coefficient.
     step_ft : array_like, optional
-        Step per cable, ft (default 200 ft).
+        Step per cable, ft (default as :func:`solve`).
     ground_altitude_ft : array_like
         Tether-site altitude, ft.
     max_length_ft : array_like, optional
         Longest cable to try, ft (default ten times the height).
     profiles : bool
         Also return each cable's full :class:`CableSolution`.
+    safety_factor : float
+        As :func:`solve`.
+    max_steps : int
+        As :func:`solve`.
 
     Returns
     -------
     CableBatch
-        End values per cable (flattened in broadcast order).
+        End values per cable (flattened in broadcast order), with ``feasible``.
 
     Raises
     ------
     ValueError
         As :func:`solve`, for any cable.
     """
+    sf = check_range(safety_factor, "safety_factor", 1.0, 100.0)
     if isinstance(tether, Tether):
         diam, wt = tether.diameter_ft, tether.weight_lb_per_ft
+        strength: ArrayLike = tether.breaking_strength_lb
+        tethers = [tether]
     else:
         tethers = list(tether)
         if not tethers or not all(isinstance(t, Tether) for t in tethers):
             raise ValueError("tether must be a Tether or a non-empty sequence of Tether")
         diam = np.array([t.diameter_ft for t in tethers])
         wt = np.array([t.weight_lb_per_ft for t in tethers])
+        strength = np.array([t.breaking_strength_lb for t in tethers])
     env = _environment(wind_fps, wind_direction_rad, density)
     c = _cases(diam, wt, top_altitude_ft, lift_lb, drag_lb, step_ft, ground_altitude_ft,
-               max_length_ft, cd)
+               max_length_ft, cd, max_steps)
+    bs = np.broadcast_to(np.ravel(np.asarray(strength, dtype=float)), (c.n,)).copy()
     run = _difference(c, env, float(cd))
     e = _end_values(run, c)
-    sols = tuple(_solution_from_run(run, c, env, j) for j in range(c.n)) if profiles else ()
+    sols = tuple(
+        _with_checks(_solution_from_run(run, c, env, j),
+                     tethers[j] if len(tethers) == c.n else tethers[0], sf)
+        for j in range(c.n)) if profiles else ()
     return CableBatch(
         length_ft=e["length"],
         downwind_ft=np.hypot(e["x"], e["y"]),
@@ -505,6 +590,8 @@ def solve_many(
         horizontal_at_ft=np.where(run.horizontal, c.top + e["z"], np.nan),
         reached_ground=~run.horizontal,
         solutions=sols,
+        breaking_strength_lb=bs,
+        safety_factor=sf,
     )
 
 

@@ -148,7 +148,9 @@ def difference_steps(ops, th, ph, tt, ds, w, qconst, top, ground, max_steps: int
         done = at_ground | turned
         if ops.any(done):
             fg = ops.where(at_ground, (h0 - ground) / ops.where(at_ground, h0 - h1, 1.0), math.inf)
-            fh = ops.where(turned, (ph - _HALF_PI) / ops.where(turned, ph - ph1, 1.0), math.inf)
+            dturn = ph - ph1
+            fh = ops.where(turned, ops.where(dturn > 0.0, ph - _HALF_PI, 0.0)
+                           / ops.where(turned & (dturn > 0.0), dturn, 1.0), math.inf)
             end_frac = ops.where(done, ops.minimum(fg, fh), end_frac)
             horizontal = ops.where(done, fh < fg, horizontal)
             end_index = ops.where(done, k, end_index)

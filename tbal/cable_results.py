@@ -42,6 +42,11 @@ class CableSolution:
     horizontal_at_ft : float or None
         Altitude (ft) where the cable turned horizontal before reaching the
         ground (a second balloon is needed there), else None.
+    breaking_strength_lb : float
+        Breaking strength of the tether, lb (``inf`` when unknown).
+    safety_factor : float
+        Factor of safety the tensions are checked with (≥ 1; R1: NOLARO 2.0,
+        Amgal-Monitor 1.5 on the survival tension).
     """
 
     profile: pd.DataFrame = field(repr=False)
@@ -49,6 +54,42 @@ class CableSolution:
     top_altitude_ft: float
     ground_altitude_ft: float
     horizontal_at_ft: float | None = None
+    breaking_strength_lb: float = math.inf
+    safety_factor: float = 1.0
+
+    @property
+    def allowed_tension_lb(self) -> float:
+        """Largest tension the checks allow, breaking strength / safety factor, lb."""
+        return self.breaking_strength_lb / self.safety_factor
+
+    @property
+    def reasons(self) -> tuple[str, ...]:
+        """The engineering checks the cable fails (empty when it passes them all).
+
+        Top and bottom tension against breaking strength / safety factor, and
+        the cable reaching the ground.
+
+        Returns
+        -------
+        tuple of str
+        """
+        out = []
+        allowed = self.allowed_tension_lb
+        for where, t in (("top", self.top_tension_lb), ("bottom", self.bottom_tension_lb)):
+            if t > allowed * (1.0 + 1e-9):
+                out.append(
+                    f"{where} tension {t:,.0f} lb exceeds the {allowed:,.0f} lb allowed "
+                    f"(breaking strength {self.breaking_strength_lb:,.0f} lb / safety factor "
+                    f"{self.safety_factor:g})")
+        if not self.reached_ground:
+            out.append(f"the cable turns horizontal at {self.horizontal_at_ft:,.0f} ft before "
+                       f"reaching the ground at {self.ground_altitude_ft:,.0f} ft")
+        return tuple(out)
+
+    @property
+    def feasible(self) -> bool:
+        """True when the cable reaches the ground with every tension within its allowance."""
+        return not self.reasons
 
     def _last(self, col: str) -> float:
         return float(self.profile[col].iloc[-1])
@@ -146,6 +187,10 @@ class CableBatch:
         Whether each cable reached the ground.
     solutions : tuple of CableSolution
         Full profiles, when requested (``profiles=True``), else empty.
+    breaking_strength_lb : ndarray or None
+        Breaking strength of each tether, lb (None when unknown).
+    safety_factor : float
+        Factor of safety of the tension checks.
     """
 
     length_ft: np.ndarray
@@ -157,6 +202,17 @@ class CableBatch:
     horizontal_at_ft: np.ndarray
     reached_ground: np.ndarray
     solutions: tuple[CableSolution, ...] = field(default=(), repr=False)
+    breaking_strength_lb: np.ndarray | None = None
+    safety_factor: float = 1.0
+
+    @property
+    def feasible(self) -> np.ndarray:
+        """Per cable: reached the ground with top and bottom tension within strength / SF."""
+        ok = np.asarray(self.reached_ground, dtype=bool).copy()
+        if self.breaking_strength_lb is not None:
+            allowed = np.asarray(self.breaking_strength_lb, dtype=float) / self.safety_factor
+            ok &= (self.top_tension_lb <= allowed) & (self.bottom_tension_lb <= allowed)
+        return ok
 
     def __len__(self) -> int:
         return int(self.length_ft.size)

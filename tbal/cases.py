@@ -336,7 +336,8 @@ def load(source: str | Path, overrides: Mapping[str, Any] | None = None) -> Case
     FileNotFoundError
         If a path ending in ``.toml`` does not exist.
     ValueError
-        If the deck is invalid, or ``source`` is neither a file nor a bundled name.
+        If the deck is invalid or not UTF-8 text, or ``source`` is neither a
+        file nor a bundled name.
     """
     path = Path(source)
     if path.suffix == ".toml" or path.exists():
@@ -344,7 +345,12 @@ def load(source: str | Path, overrides: Mapping[str, Any] | None = None) -> Case
             raise FileNotFoundError(f"no case file {path}")
     else:
         path = bundled_path(str(source))
-    text = path.read_text(encoding="utf-8")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(
+            f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start}); save the deck as UTF-8"
+        ) from None
     if not overrides:
         return loads(text, str(path))
     try:

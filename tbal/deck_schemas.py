@@ -21,9 +21,15 @@ import difflib
 from dataclasses import MISSING, dataclass, fields
 from typing import Any, Callable, Sequence
 
-from . import units
+import numpy as np
 
-__all__ = ["CASE_FIELDS", "Field", "Schema", "did_you_mean", "kinds", "schema"]
+from . import units
+from .validation import check_array
+
+__all__ = ["CASE_FIELDS", "MAX_R3_LINKS", "Field", "Schema", "did_you_mean", "kinds", "schema"]
+
+#: cap on the tether links of an R3 deck (the work grows with the links; R3 uses 3).
+MAX_R3_LINKS: int = 200
 
 
 @dataclass(frozen=True)
@@ -45,9 +51,17 @@ class Field:
     choices : tuple
         Allowed values, if limited.
     lo, hi : float, optional
-        Inclusive bounds of a numeric value, in ``unit``.
+        Bounds of a numeric value, in ``unit`` (inclusive, unless ``lo_open``).
     help : str
         What the field is.
+    lo_open : bool
+        Whether ``lo`` itself is excluded (a value that must be positive).
+        Out-of-range values are refused in the form of
+        :func:`tbal.validation.check_array`: ``system.volume_ft3 must lie in
+        (0, inf) ft³; got 0 ft³``.
+    beyond : str
+        Added to an out-of-range message when ``hi`` is a cap on the work
+        rather than a physical limit: how to go past it deliberately.
     """
 
     name: str
@@ -59,6 +73,8 @@ class Field:
     lo: float | None = None
     hi: float | None = None
     help: str = ""
+    lo_open: bool = False
+    beyond: str = ""
 
     def read(self, value: Any, where: str) -> Any:
         """Validate and convert one value of this field.
@@ -98,11 +114,14 @@ class Field:
             raise TypeError(f"field {where} has unknown type {self.type!r}")
         if self.choices and out not in self.choices:
             raise ValueError(f"{where} must be one of {list(self.choices)}, got {out!r}")
-        unit = f" {self.unit}" if self.unit else ""
-        if self.lo is not None and out < self.lo:
-            raise ValueError(f"{where} must be >= {self.lo:g}{unit}, got {out:g}{unit}")
-        if self.hi is not None and out > self.hi:
-            raise ValueError(f"{where} must be <= {self.hi:g}{unit}, got {out:g}{unit}")
+        if self.lo is not None or self.hi is not None:
+            try:
+                check_array(out, where, -np.inf if self.lo is None else self.lo,
+                            np.inf if self.hi is None else self.hi, lo_open=self.lo_open,
+                            unit=self.unit)
+            except ValueError as exc:
+                above = self.hi is not None and out > self.hi
+                raise ValueError(f"{exc} {self.beyond if above else ''}".strip()) from None
         return out
 
 
@@ -194,9 +213,13 @@ def _r3_schema() -> Schema:
     runs = tuple(int(r) for r in tethered.FLIGHT_TEST_RUNS)
     system = (
         Field("run", type="int", choices=runs, help="White Sands release test"),
-        Field("n_links", type="int", required=False, default=3, lo=1, help="tether links"),
+        Field("n_links", type="int", required=False, default=3, lo=1, hi=MAX_R3_LINKS,
+              help="tether links",
+              beyond=f"(the cap of {MAX_R3_LINKS} links bounds the work; call "
+                     "tbal.tethered.flight_test_system(run, n_links=N) in Python to go past it)"),
         Field("wind_scale", required=False, default=1.0, lo=0.0, help="factor on the wind"),
-        Field("tether_length_ft", "ft", required=False, lo=0.0, help="tether length override"),
+        Field("tether_length_ft", "ft", required=False, lo=0.0, lo_open=True,
+              help="tether length override"),
     )
     return Schema(
         "r3_flight_test",
@@ -211,7 +234,7 @@ def _r1_schema() -> Schema:
 
     system = (
         Field("shape", type="str", choices=tuple(shapes.names()), help="balloon shape"),
-        Field("volume_ft3", "ft³", lo=0.0, help="hull volume"),
+        Field("volume_ft3", "ft³", lo=0.0, lo_open=True, help="hull volume"),
         Field("altitude_ft", "ft", lo=0.0, hi=60000.0, help="design (float) altitude"),
         Field("payload_lb", "lb", lo=0.0, help="payload weight"),
         Field("tether_kind", type="str", choices=tuple(sizing.TETHER_KINDS),

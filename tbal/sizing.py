@@ -54,11 +54,17 @@ __all__ = [
     "StaticSolution",
     "static_solution",
     "minimum_static_volume",
+    "SizingResult",
+    "size",
     "amgal_size_ranges",
 ]
 
 #: default volume range searched by the static solution, ft³.
 _VOLUME_RANGE = (5_000.0, 3_000_000.0)
+#: the search extends below the range's lower end, by decades, down to this volume, ft³.
+_VOLUME_FLOOR_FT3 = 10.0
+#: absolute tolerance of the sizing root, ft³.
+_XTOL_FT3 = 1.0
 
 
 @dataclass(frozen=True)
@@ -138,7 +144,9 @@ def _curves(shape: str, volumes: np.ndarray, altitude_ft: float, payload_lb: flo
     strength, _, wt = sized_tether(tether_kind, req, shortfall)
     return dict(gross=np.atleast_1d(gross), wb=np.atleast_1d(wb.total_lb),
                 ls=np.atleast_1d(l_s), t=np.atleast_1d(t_s), req=np.atleast_1d(req),
-                bs=np.atleast_1d(strength), wt=np.atleast_1d(wt * altitude_ft))
+                bs=np.atleast_1d(strength),
+                wt=np.atleast_1d(np.where(np.isfinite(wt), np.where(np.isfinite(wt), wt, 0.0)
+                                          * altitude_ft, np.inf)))
 
 
 def static_solution(
@@ -223,13 +231,16 @@ def minimum_static_volume(
     Returns
     -------
     float
-        Volume, ft³, where the margin first reaches ``excess_buoyancy``.
+        Volume, ft³, where the margin first reaches ``excess_buoyancy``: a root
+        found strictly inside a bracket where the margin changes sign (within
+        1 ft³).  When the margin is already met at the range's lower end (a
+        small payload), the search extends below it by decades down to 10 ft³.
 
     Raises
     ------
     ValueError
         If no volume in the range gives a static solution (R1 §VI: none with
-        wire rope at 20,000 ft).
+        wire rope at 20,000 ft), or if even the 10 ft³ floor meets the margin.
     """
     kind = tether_kind_checked(tether_kind)
     h, pay, short = design_inputs(altitude_ft, payload_lb, amgal_shortfall)
@@ -239,7 +250,11 @@ def minimum_static_volume(
         raise ValueError(f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
     fixed_wt = None
     if tether_strength_lb is not None:
-        t = tethers.amgal(tether_strength_lb) if kind == "amgal" else tethers.nolaro(tether_strength_lb)
+        try:
+            t = (tethers.amgal(tether_strength_lb) if kind == "amgal"
+                 else tethers.nolaro(tether_strength_lb))
+        except ValueError as exc:  # name the caller's argument, not the tether's
+            raise ValueError(f"tether_strength_lb: {exc}") from None
         fixed_wt = t.weight_lb_per_ft * h
 
     def margin(v: np.ndarray) -> np.ndarray:
@@ -250,22 +265,126 @@ def minimum_static_volume(
             m = (c["ls"] - wt) / lifted - ex
         return np.where(np.isfinite(wt), m, -1.0)
 
+    while float(margin(np.array([lo]))[0]) >= 0.0:
+        if lo <= _VOLUME_FLOOR_FT3:
+            raise ValueError(
+                f"the margin is met even at {lo:g} ft³ for {shape} at {h:,.0f} ft with a "
+                f"{pay:,.0f} lb payload: the sizing has no crossing above the "
+                f"{_VOLUME_FLOOR_FT3:g} ft³ floor")
+        lo = max(lo / 10.0, _VOLUME_FLOOR_FT3)
     grid = np.geomspace(lo, hi, 600)
     m = margin(grid)
     ok = np.flatnonzero(m >= 0.0)
     if ok.size == 0:
         what = "" if ex == 0 else f" with {ex:.0%} excess buoyancy"
         raise ValueError(
-            f"no static solution{what} for {shape} at {h:,.0f} ft with {kind} tether "
-            f"between {lo:,.0f} and {hi:,.0f} ft³"
+            f"no static solution{what} for {shape} at {h:,.0f} ft (payload_lb = {pay:,.6g} lb) "
+            f"with {kind} tether "
+            f"between {lo:,.0f} and {hi:,.0f} ft³: at every volume the net static lift falls "
+            f"short of the vertical tether's weight, or no tether is strong enough"
         )
-    i = int(ok[0])
-    if i == 0:
-        return float(grid[0])
+    i = int(ok[0])  # >= 1: the margin is negative at grid[0] (checked above)
     a, b = grid[i - 1], grid[i]
     # within one tether size the margin is continuous; at a size step it drops,
     # so the first crossing to non-negative lies inside a continuous stretch
-    return float(brentq(lambda x: float(margin(np.array([x]))[0]), a, b, xtol=1.0))
+    return float(brentq(lambda x: float(margin(np.array([x]))[0]), a, b, xtol=_XTOL_FT3))
+
+
+@dataclass(frozen=True)
+class SizingResult:
+    """A minimum static volume with the engineering checks of the system it gives.
+
+    Attributes
+    ----------
+    shape, tether_kind : str
+        Shape name and tether construction.
+    altitude_ft, payload_lb, excess_buoyancy : float
+        Design altitude (ft), payload (lb) and required excess buoyancy.
+    volume_ft3 : float
+        Minimum static volume, ft³ (:func:`minimum_static_volume`).
+    system : SystemSummary
+        The system at that volume plus the 1 ft³ root tolerance (where the
+        static margin is met), with its operational cable.
+    reasons : tuple of str
+        The checks that system fails (tether strength, operational cable).
+    extrapolation : tuple of str
+        The models used beyond R1's data.
+    """
+
+    shape: str
+    tether_kind: str
+    altitude_ft: float
+    payload_lb: float
+    excess_buoyancy: float
+    volume_ft3: float
+    system: SystemSummary
+    reasons: tuple[str, ...]
+    extrapolation: tuple[str, ...]
+
+    @property
+    def feasible(self) -> bool:
+        """True when the sized system passes every check."""
+        return not self.reasons
+
+    @property
+    def extrapolated(self) -> bool:
+        """True when the sizing relies on a model beyond R1's data."""
+        return bool(self.extrapolation)
+
+
+def size(
+    shape: str,
+    altitude_ft: float,
+    payload_lb: float,
+    tether_kind: str,
+    *,
+    excess_buoyancy: float = 0.0,
+    amgal_shortfall: float = 0.0,
+    tether_strength_lb: float | None = None,
+) -> SizingResult:
+    """Minimum static volume and the checks of the system it gives.
+
+    Parameters
+    ----------
+    shape : str
+        Shape name.
+    altitude_ft : float
+        Design altitude, ft, in [0, 60,000].
+    payload_lb : float
+        Payload, lb (≥ 0).
+    tether_kind : {"nolaro", "amgal"}
+        Tether construction.
+    excess_buoyancy, amgal_shortfall, tether_strength_lb
+        As :func:`minimum_static_volume`.
+
+    Returns
+    -------
+    SizingResult
+
+    Raises
+    ------
+    ValueError
+        As :func:`minimum_static_volume` (no static solution).
+    """
+    v = minimum_static_volume(shape, altitude_ft, payload_lb, tether_kind,
+                              excess_buoyancy=excess_buoyancy, amgal_shortfall=amgal_shortfall,
+                              tether_strength_lb=tether_strength_lb)
+    summ = system(shape, v + _XTOL_FT3, altitude_ft, payload_lb, tether_kind,
+                  amgal_shortfall=amgal_shortfall)
+    reasons = list(summ.issues)
+    if tether_strength_lb is not None:
+        # the tether is held at a given size: its static weight is the sizing criterion
+        reasons = [r for r in reasons if "vertical tether" not in r and "short of SF" not in r]
+        fixed = (tethers.amgal(tether_strength_lb) if summ.tether_kind == "amgal"
+                 else tethers.nolaro(tether_strength_lb))
+        if fixed.breaking_strength_lb < summ.required_breaking_strength_lb:
+            reasons.append(
+                f"the fixed {fixed.breaking_strength_lb:,.0f} lb tether is below SF × survival "
+                f"tension = {summ.required_breaking_strength_lb:,.0f} lb")
+    return SizingResult(
+        shape=summ.shape, tether_kind=summ.tether_kind, altitude_ft=summ.altitude_ft,
+        payload_lb=summ.payload_lb, excess_buoyancy=float(excess_buoyancy), volume_ft3=v,
+        system=summ, reasons=tuple(reasons), extrapolation=summ.extrapolation)
 
 
 def _first_crossing(x: np.ndarray, y: np.ndarray) -> float:

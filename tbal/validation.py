@@ -63,8 +63,8 @@ def check_array(
     below = arr <= lo if lo_open else arr < lo
     above = arr >= hi if hi_open else arr > hi
     if np.any(below) or np.any(above):
-        left = "(" if lo_open else "["
-        right = ")" if hi_open else "]"
+        left = "(" if lo_open or lo == -np.inf else "["
+        right = ")" if hi_open or hi == np.inf else "]"
         bad = arr[below | above].ravel()[0]
         u = f" {unit}" if unit else ""
         raise ValueError(

@@ -166,6 +166,9 @@ class WeightBreakdown:
         Ballonet, its seams, miscellaneous fabric, suspension, handling lines, lb.
     total_lb : float or ndarray
         Total balloon and suspension weight W_B, lb.
+    extrapolation : tuple of str
+        Why the trim angle or coefficients used rely on extrapolation beyond
+        R1's data (:func:`tbal.aero.extrapolation_notes`); empty when they do not.
     """
 
     shape: str
@@ -214,6 +217,12 @@ class WeightBreakdown:
     wsus: Any
     whl: Any
     total_lb: Any
+    extrapolation: tuple[str, ...] = ()
+
+    @property
+    def extrapolated(self) -> bool:
+        """True when the weight relies on the trim or coefficient model beyond R1's data."""
+        return bool(self.extrapolation)
 
     def components(self) -> pd.Series:
         """The weight components of eq. 57 (scalar cases only).
@@ -307,12 +316,14 @@ def balloon_weight(
     Returns
     -------
     WeightBreakdown
+        With ``extrapolation`` naming any trim or coefficient model used
+        beyond R1's data.
 
     Raises
     ------
     ValueError
         For a non-positive volume, negative payload or time, an altitude
-        outside [0, 60,000] ft, or α outside the coefficient data.
+        outside [0, 60,000] ft, or α outside :data:`tbal.aero.ALPHA_ENVELOPE_DEG`.
     """
     s = get_shape(shape)
     press = s.pressurization if pressurization is None else pressurization
@@ -326,8 +337,11 @@ def balloon_weight(
         wind_knots, "wind_knots", 0.0, np.inf, unit="knots")
     alpha = (aero.trim_angle_deg(s.name, h, wind_knots=v_kn) if alpha_deg is None
              else check_array(alpha_deg, "alpha_deg", -90.0, 90.0, unit="deg"))
+    notes = aero.extrapolation_notes(s.name, h, "survival", v_kn, alpha_deg)
     if lift_coefficient is None or drag_coefficient is None:
         cl_d, cd_d = aero.coefficients(s.name, alpha)
+    else:
+        notes = tuple(n for n in notes if not n.startswith("C_L and C_D"))
     cl = cl_d if lift_coefficient is None else check_array(lift_coefficient, "lift_coefficient")
     cd = cd_d if drag_coefficient is None else check_array(
         drag_coefficient, "drag_coefficient", 0.0, np.inf)
@@ -417,5 +431,5 @@ def balloon_weight(
         whta=out(whta), wiha=out(wiha), wvt=out(wvt), wvta=out(wvta), wiva=out(wiva),
         wblo=out(wblo), wchk=out(wchk), wbata=out(wbata), wbatd=out(wbatd), wbat=out(wbat),
         wme=out(wme), waval=out(waval), wbnt=out(wbnt), wbnts=out(wbnts), wmf=out(wmf),
-        wsus=out(wsus), whl=out(whl), total_lb=out(total),
+        wsus=out(wsus), whl=out(whl), total_lb=out(total), extrapolation=notes,
     )

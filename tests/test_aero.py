@@ -18,8 +18,11 @@ def test_bj_trim_reproduces_table_vi(h, cond):
 def test_vee_trim_table_vi():
     assert_allclose(aero.trim_angle_deg("vee", 10_000.0, "survival"), 5.7)
     assert_allclose(aero.trim_angle_deg("vee", 10_000.0, "operational"), 9.9)
-    with pytest.raises(ValueError, match="indicated airspeed"):
-        aero.trim_angle_deg("vee", 20_000.0, "survival")
+    # beyond Table VI the moment-balance model takes over, and says so
+    a = aero.trim_angle_deg("vee", 20_000.0, "survival")
+    assert 0.0 < a < 5.7
+    assert any("trim angle extrapolated" in n
+               for n in aero.extrapolation_notes("vee", 20_000.0, "survival"))
 
 
 def test_dynamic_pressure():
@@ -66,8 +69,8 @@ def test_loads_reproduce_table_xii_vee():
 
 
 @pytest.mark.parametrize("call,match", [
-    (lambda: aero.coefficients("bj", 3.0), "alpha_deg"),
-    (lambda: aero.coefficients("vee", 12.0), "alpha_deg"),
+    (lambda: aero.coefficients("bj", 30.0), "angle of attack"),
+    (lambda: aero.coefficients("vee", -1.0), "angle of attack"),
     (lambda: aero.trim_angle_deg("bj", 10_000.0, "calm"), "condition"),
     (lambda: aero.dynamic_pressure(10_000.0, -1.0), "wind_knots"),
     (lambda: aero.loads("bj", -1.0, 10_000.0), "volume_ft3"),

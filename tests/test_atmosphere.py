@@ -118,3 +118,10 @@ def test_viscosity_and_reynolds():
         atm.reynolds_number(10.0, 0.0, 0.0)
     with pytest.raises(ValueError, match="speed_fps"):
         atm.reynolds_number(-1.0, 1.0, 0.0)
+
+
+def test_range_messages_state_the_interval_and_the_value():
+    with pytest.raises(ValueError, match=r"altitude_ft must lie in \[-16404.2, 155348\] ft; got 1e\+09 ft"):
+        atm.density(1e9)
+    with pytest.raises(ValueError, match=r"purity must lie in \(0, 1\]; got 0"):
+        atm.helium_unit_lift(0.0, 0.0)

@@ -186,7 +186,7 @@ def test_good_deck_gets_defaults():
         (GOOD.replace("run = 3", "run = 3.0"), "system.run must be an integer"),
         (GOOD.replace("run = 3", 'run = "3"'), "system.run must be an integer"),
         (GOOD.replace("wind_scale = 1.2", 'wind_scale = "1.2 ft"'), "system.wind_scale: wrong unit"),
-        (GOOD.replace("wind_scale = 1.2", "wind_scale = -1.0"), "system.wind_scale must be >= 0"),
+        (GOOD.replace("wind_scale = 1.2", "wind_scale = -1.0"), r"system.wind_scale must lie in \[0, inf\); got -1"),
         (GOOD.replace("wind_scale = 1.2", 'tether_length_ft = "2 h"'),
          "system.tether_length_ft: wrong unit 'h'"),
         (GOOD.replace('kind = "r3_flight_test"', 'kind = "r3_flight_tests"'), "unknown kind"),
@@ -219,9 +219,9 @@ def test_r1_field_checks():
     text = cases.bundled_path("r1_bj_46k_nolaro").read_text()
     with pytest.raises(ValueError, match="system.shape must be one of"):
         cases.loads(text.replace('shape = "bj"', 'shape = "zeppelin"'))
-    with pytest.raises(ValueError, match="system.altitude_ft must be <= 60000"):
+    with pytest.raises(ValueError, match=r"system.altitude_ft must lie in \[0, 60000\] ft; got 70000 ft"):
         cases.loads(text.replace("altitude_ft = 5000.0", "altitude_ft = 70000.0"))
-    with pytest.raises(ValueError, match="system.amgal_shortfall must be <= 0.1"):
+    with pytest.raises(ValueError, match=r"system.amgal_shortfall must lie in \[0, 0.1\]"):
         cases.loads(text.replace("amgal_shortfall = 0.05", "amgal_shortfall = 0.5"))
 
 
@@ -253,3 +253,26 @@ def test_unknown_bundled_name_and_missing_file(tmp_path):
         cases.load(tmp_path / "absent.toml")
     with pytest.raises(ValueError, match="unknown kind"):
         cases.schema("nothing")
+
+
+def test_r3_links_are_capped_with_a_way_past_the_cap():
+    from tbal.deck_schemas import MAX_R3_LINKS
+
+    with pytest.raises(ValueError, match=rf"n_links must lie in \[1, {MAX_R3_LINKS}\]; got 100000 "
+                                         r"\(the cap .* to go past it\)"):
+        cases.load("r3_run3", {"system.n_links": 100000})
+    with pytest.raises(ValueError) as exc:
+        cases.load("r3_run3", {"system.n_links": 0})
+    assert "cap" not in str(exc.value)
+
+
+def test_a_non_utf8_deck_is_a_value_error_naming_the_file(tmp_path):
+    deck = tmp_path / "latin1.toml"
+    deck.write_bytes(b"[case]\nname = 'caf\xe9'\n")
+    with pytest.raises(ValueError, match=r"latin1\.toml: not UTF-8 text"):
+        cases.load(deck)
+
+
+def test_positive_fields_exclude_zero_in_the_same_form():
+    with pytest.raises(ValueError, match=r"system\.volume_ft3 must lie in \(0, inf\) ft³; got 0 ft³"):
+        cases.load("r1_bj_46k_nolaro", {"system.volume_ft3": 0})

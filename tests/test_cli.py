@@ -104,8 +104,8 @@ def test_atmosphere_table_is_readable():
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["--altitude-ft", "1e6"], "altitude_ft"),
-        (["--purity", "1.5"], "purity"),
+        (["--altitude-ft", "1e6"], "--altitude-ft"),
+        (["--purity", "1.5"], "--purity"),
         (["--step-ft", "0"], "--step-ft"),
         (["--from-ft", "10", "--to-ft", "0"], "--to-ft"),
     ],
@@ -114,6 +114,24 @@ def test_atmosphere_bad_input(argv, message, capsys):
     code, _ = run("atmosphere", *argv)
     assert code == 2
     assert message in capsys.readouterr().err
+
+
+def test_atmosphere_sweep_is_capped_before_allocation(capsys):
+    import time
+
+    t0 = time.perf_counter()
+    code, _ = run("atmosphere", "--from-ft", "0", "--to-ft", "100000", "--step-ft", "0.01")
+    err = capsys.readouterr().err
+    assert code == 2 and time.perf_counter() - t0 < 2.0
+    assert "10,000,001 points" in err and "cap is 100,000" in err and "--max-points" in err
+    code, _ = run("atmosphere", "--from-ft", "0", "--to-ft", "1e9", "--step-ft", "1")
+    assert code == 2 and "--to-ft must lie in" in capsys.readouterr().err
+    code, text = run("atmosphere", "--from-ft", "0", "--to-ft", "10", "--step-ft", "1",
+                     "--max-points", "5")
+    assert code == 2 and "--max-points 11" in capsys.readouterr().err
+    code, text = run("atmosphere", "--from-ft", "0", "--to-ft", "10", "--step-ft", "1",
+                     "--max-points", "11", "--format", "csv")
+    assert code == 0 and len(text.splitlines()) == 12
 
 
 def test_unknown_format_is_a_usage_error():
@@ -297,7 +315,68 @@ def test_modes_r4_with_a_changed_field():
 def test_modes_r3_longitudinal():
     code, text = run("modes", "--case", "r3_run3", "--motion", "longitudinal", "--format", "json")
     rows = json.loads(text)
-    assert code == 0 and len(rows) == 8 and all(r["real"] < 0 for r in rows)
+    assert code == 0 and len(rows) == 8 and all(r["real_1_s"] < 0 for r in rows)
+
+
+def test_modes_r3_columns_carry_units():
+    code, text = run("modes", "--case", "r3_run3", "--motion", "lateral", "--format", "csv")
+    columns = text.splitlines()[0].split(",")
+    assert code == 0
+    for name in ("real_1_s", "imag_rad_s", "natural_frequency_rad_s", "damped_frequency_rad_s",
+                 "time_to_half_s", "damping_ratio"):
+        assert name in columns
+    assert not {"real", "imag", "time_to_half"} & set(columns)
+
+
+def test_modes_warns_about_fields_the_modal_analysis_does_not_use(capsys):
+    code, _ = run("modes", "--case", "r4_lacate", "--plane", "1", "--set", "system.V_b=1")
+    err = capsys.readouterr().err
+    assert code == 0 and "warning" in err and "system.V_b" in err and "modal analysis" in err
+    code, _ = run("modes", "--case", "r4_lacate", "--plane", "1", "--set", "system.m3=12")
+    assert code == 0 and "warning" not in capsys.readouterr().err
+
+
+def test_modes_warns_about_an_edited_unused_field_in_a_deck_file(tmp_path, capsys):
+    from tbal import cases
+
+    text = cases.bundled_path("r4_lacate").read_text(encoding="utf-8")
+    deck = tmp_path / "mine.toml"
+    deck.write_text(text, encoding="utf-8")
+    assert run("modes", "--case", str(deck), "--plane", "1")[0] == 0
+    assert "warning" not in capsys.readouterr().err  # an unedited copy: nothing to say
+    lines = [("V_b = 1.0" if line.startswith("V_b ") else line) for line in text.splitlines()]
+    deck.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    assert run("modes", "--case", str(deck), "--plane", "1")[0] == 0
+    assert "system.V_b does not enter the modal analysis" in capsys.readouterr().err
+
+
+def test_the_declared_unused_r4_fields_are_exactly_those_without_effect():
+    import dataclasses
+
+    from tbal import highalt
+    from tbal.cli.dynamics import R4_MODAL_UNUSED
+
+    base_sys = highalt.lacate()
+    base = {p: base_sys.modal_analysis(p).to_numpy(dtype=float, na_value=np.nan) for p in (1, 2, 3)}
+    no_effect = []
+    for f in dataclasses.fields(base_sys):
+        v = getattr(base_sys, f.name)
+        try:
+            other = base_sys.replace(**{f.name: 1.37 * v if v else 0.5})
+            same = all(
+                np.array_equal(other.modal_analysis(p).to_numpy(dtype=float, na_value=np.nan),
+                               base[p], equal_nan=True)
+                for p in (1, 2, 3))
+        except ValueError:
+            same = False
+        if same:
+            no_effect.append(f.name)
+    assert sorted(no_effect) == sorted(R4_MODAL_UNUSED)
+
+
+def test_weight_warns_about_deck_fields_it_does_not_use(capsys):
+    code, _ = run("weight", "--case", "r1_bj_46k_nolaro", "--set", "system.amgal_shortfall=0.02")
+    assert "system.amgal_shortfall does not enter the balloon weight" in capsys.readouterr().err
 
 
 def test_modes_needs_a_case(capsys):
@@ -320,8 +399,52 @@ def test_rerun_lists_chapters_and_parameters():
     code, text = run("rerun", "--format", "csv")
     assert code == 0 and "r1/s1_introduction" in text
     code, text = run("rerun", "r1/s1_introduction", "--list", "--format", "json")
-    names = [r["name"] for r in json.loads(text)]
-    assert code == 0 and names
+    rows = json.loads(text)
+    assert code == 0 and rows
+    assert all(r["help"] for r in rows)  # a description even without a comment
+    by_name = {r["name"]: r for r in rows}
+    assert by_name["reader_altitude_ft"]["unit"] == "ft"
+
+
+def test_rerun_refuses_an_output_folder_that_is_a_file(tmp_path, capsys):
+    target = tmp_path / "existing.txt"
+    target.write_text("x")
+    code, _ = run("rerun", "r1/s1_introduction", "-o", str(target))
+    err = capsys.readouterr().err
+    assert code == 2 and "-o/--output-dir" in err and "Traceback" not in err
+
+
+def _shell(argv: list[str], stdout=subprocess.PIPE) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "tbal", *argv], stdout=stdout,
+                          stderr=subprocess.PIPE, text=True, timeout=120)
+
+
+@pytest.mark.skipif(not __import__("os").path.exists("/dev/full"), reason="needs /dev/full")
+def test_a_full_standard_output_is_one_line_error():
+    with open("/dev/full", "w") as full:
+        proc = _shell(["cases", "r4_lacate"], stdout=full)
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == [
+        "tbal cases: error: cannot write the output: No space left on device"]
+
+
+def test_a_non_utf8_deck_names_the_file(tmp_path):
+    deck = tmp_path / "latin1.toml"
+    deck.write_bytes("[case]\nname = 'caf\xe9'\n".encode("latin-1"))
+    proc = _shell(["modes", "--case", str(deck)])
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert str(deck) in proc.stderr and "UTF-8" in proc.stderr
+
+
+def test_numerical_failures_are_one_line_errors():
+    from tbal.cli.output import error_text
+
+    text = error_text(np.linalg.LinAlgError("leading minor of order 2 of B is not positive definite"))
+    assert text.startswith("numerical failure for these inputs") and "\n" not in text
+    assert "internal error" in error_text(KeyError("x"))
+    assert error_text(ValueError("step_ft must lie in (0, inf) ft; got 0 ft"),
+                      {"step_ft": "--step-ft"}).startswith("--step-ft must lie in")
+    assert error_text(ValueError("system.step_ft bad"), {"step_ft": "--step-ft"}) == "system.step_ft bad"
 
 
 def test_rerun_unknown_parameter_lists_valid_ones(capsys):

@@ -195,11 +195,14 @@ def test_table_2_frequencies(sys, mode):
 @pytest.mark.parametrize("mode", [1, 2, 3, 4])
 @pytest.mark.parametrize("col", ["x_u", "x_theta1", "x_theta2", "x_theta3"])
 def test_table_2_eigenvectors(sys, mode, col):
-    # R4 Table 2, eigenvector column (two figures printed; errata for mode 3/4 x_theta2)
+    # R4 Table 2, eigenvector column (two figures printed); mode 3/4 x_theta2 are printed 0.35
+    # and 5.2, which are not M-orthogonal to the others: tbal's 0.321 and 5.414 are pinned instead
     coord = {"x_u": "x_u1", "x_theta1": "x_theta1_1", "x_theta2": "x_theta1_2",
              "x_theta3": "x_theta1_3"}[col]
-    assert_allclose(sys.modal_analysis(1).loc[mode, coord], _T2.loc[str(mode), col], rtol=0.05,
-                    atol=1e-12)
+    expected = {3: 0.32137, 4: 5.41438}.get(mode) if col == "x_theta2" else None
+    rtol = 0.05 if expected is None else 1e-4
+    expected = _T2.loc[str(mode), col] if expected is None else expected
+    assert_allclose(sys.modal_analysis(1).loc[mode, coord], expected, rtol=rtol, atol=1e-12)
 
 
 @pytest.mark.parametrize("plane", [1, 2, 3])
@@ -571,9 +574,9 @@ def test_mass_metric_cosines_simple_case():
         modal.mass_metric_cosines(np.zeros((2, 2)), M)
 
 
-def test_table_2_orthogonality_supports_the_errata(sys):
+def test_table_2_orthogonality_of_the_printed_shapes(sys):
     # R4 Table 2 with the printed 0.35 and 5.2 is not M-orthogonal (cosines up to 0.05);
-    # with the errata values 0.32 and 5.4 it is, to two-figure rounding (< 0.005)
+    # with tbal's 0.32 and 5.4 it is, to two-figure rounding (< 0.005): a finding, not an erratum
     ortho = diag.table_2_orthogonality(sys)
     assert_allclose(ortho.iloc[:, 0].abs().max(), 0.0521, atol=5e-5)
     assert ortho.iloc[:, 1].abs().max() < 0.005

@@ -106,12 +106,12 @@ def test_lateral_apparent_mass_parts(hull):
 
 
 def test_combine_best_estimate_l_x():
-    # R2 Table III best estimate: eq. 23 gives 3.75, not the printed 3.70 (errata)
+    # R2 Table III best estimate: eq. 23 gives 3.75; R2 prints the analytical 3.70 (its text says so)
     c = L.MassComponents(8.58, 4.72, 6.81, 56.5, 3.22, 2.58, 0.24, 7.90, 5.11, 23.9, 3.56, 1.58, 76.5)
     t = L.combine(c)
     assert_allclose([t.l_x_m, t.m_y_t_kg, t.m_x_t_kg, t.i_xx_kg_m2], [3.750, 35.70, 16.91, 8.63], atol=5e-3)
     assert_allclose(t.i_yy_kg_m2, 155.0, rtol=0.01)
-    assert published.errata().query("report == 'R2' and row == 'l_x'").printed.iloc[0] == "3.70"
+    assert published.value("R2", "III", "l_x", "best_estimate") == 3.70
 
 
 @pytest.mark.parametrize("call", [

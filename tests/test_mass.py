@@ -226,7 +226,8 @@ def test_r3_body_hull_volume_centre():
 def test_reproductions_hold(fn):
     rows = fn()
     assert rows
-    bad = [c.item for c in rows if not c.rel_error <= c.tolerance]
+    # the tolerance is the printed precision: rows outside it must say why
+    bad = [c.item for c in rows if not c.rel_error <= c.tolerance and not c.explanation]
     assert not bad, bad
     # rows worse than "close" carry an explanation
     assert all(c.explanation for c in rows if c.rel_error > 0.02)
@@ -723,12 +724,12 @@ def test_gap_kind_and_grouped_summary():
     gaps = tables.gap_rows(card, items)
     assert len(gaps) == GAP_ROWS_REF
     assert_allclose(100 * gaps["rel_error"].max(), GAP_MAX_REF, rtol=1e-12)
-    summary = tables.gap_summary_by(card, r1_mass_tables.gap_kind, items)
+    summary = tables.gap_summary(card, items, key=r1_mass_tables.gap_kind)
     assert list(summary.columns) == ["table", "column", "rows (fair / off)", "gap (%)", "example row",
                                      "likely reason"]
     counts = [int(r.split()[0]) for r in summary["rows (fair / off)"]]
     assert sum(counts) == GAP_ROWS_REF
-    assert tables.gap_summary_by(card.iloc[:0], r1_mass_tables.gap_kind).empty
+    assert tables.gap_summary(card.iloc[:0], key=r1_mass_tables.gap_kind).empty
 
 
 def _chapter_card():

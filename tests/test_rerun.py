@@ -49,7 +49,36 @@ def test_parameters_read_the_tagged_cell(chapter):
     assert params["volumes_ft3"].default == [46000.0, 80000.0]
     assert "float altitude" in params["altitude_ft"].help
     frame = rerun.parameters_frame(chapter)
-    assert list(frame.columns) == ["name", "type", "default", "help"]
+    assert list(frame.columns) == ["name", "type", "default", "unit", "help"]
+    rows = frame.set_index("name")
+    assert rows.loc["altitude_ft", "unit"] == "ft" and "float altitude" in rows.loc["altitude_ft", "help"]
+    assert rows.loc["volumes_ft3", "unit"] == "ft³"
+    assert all(rows["help"])  # a description from the name when there is no comment
+
+
+@pytest.mark.parametrize("name, unit, text", [
+    ("reader_altitude_ft", "ft", "reader altitude, ft"),
+    ("wind_knots", "knots", "wind, knots"),
+    ("helium_purity", "", "helium purity"),
+    ("volumes_ft3", "ft³", "volumes, ft³"),
+    ("step_s", "s", "step, s"),
+])
+def test_parameter_units_and_descriptions_come_from_the_name(name, unit, text):
+    assert rerun.unit_of(name) == unit
+    assert rerun.describe(name) == text
+
+
+def test_rerun_refuses_a_file_as_output_folder(chapter, tmp_path):
+    target = tmp_path / "a_file"
+    target.write_text("x")
+    with pytest.raises(ValueError, match="exists and is not a folder"):
+        rerun.rerun(chapter, {}, target)
+
+
+def test_rerun_kernels_log_only_errors(chapter, tmp_path, capfd):
+    rerun.rerun(chapter, {}, tmp_path / "quiet", html=False)
+    assert "without encryption" not in capfd.readouterr().err
+    assert "--IPKernelApp.log_level=ERROR" in rerun.KERNEL_ARGUMENTS
 
 
 def test_notebook_without_parameters_cell_is_an_error(tmp_path):

@@ -56,10 +56,10 @@ def test_operational_cable_bj_46k():
     assert_allclose(s.cable.tether_weight_lb, 183.0, rtol=0.05)
 
 
-def test_infeasible_system_reports_why():
-    s = sizing.system("bj", 20_000.0, 20_000.0, 600.0, "nolaro", solve_cable=False)
-    assert not s.feasible and s.net_static_lift_lb < 0
-    assert any("net static lift" in i for i in s.issues)
+def test_no_net_lift_is_an_error():
+    # no net static lift: nothing to tether, a physical error rather than a design result
+    with pytest.raises(ValueError, match="no net static lift"):
+        sizing.system("bj", 20_000.0, 20_000.0, 600.0, "nolaro", solve_cable=False)
 
 
 def test_systems_batch_matches_single():

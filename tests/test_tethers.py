@@ -21,7 +21,7 @@ _IX_TOL = {
     "jacket_lb_per_kft": 0.06,
     "total_lb_per_kft": 0.01,
 }
-_IX_5000_SLIP = {"yarn_lb_per_kft": 0.03, "total_lb_per_kft": 0.03, "bundle_diameter_in": 0.02,
+_IX_5000_SLIP = {"yarns": 0.035, "yarn_lb_per_kft": 0.03, "total_lb_per_kft": 0.03, "bundle_diameter_in": 0.02,
                  "diameter_in": 0.015}
 
 

@@ -98,7 +98,7 @@ def test_vectorized_matches_scalar():
     (dict(payload_lb=-1.0), "payload_lb"),
     (dict(altitude_ft=-100.0), "altitude_ft"),
     (dict(altitude_ft=70_000.0), "altitude_ft"),
-    (dict(alpha_deg=20.0), "alpha_deg"),
+    (dict(alpha_deg=30.0), "angle of attack"),
     (dict(operating_time_hr=-1.0), "operating_time_hr"),
     (dict(shape="blimp"), "shape"),
     (dict(pressurization="pump"), "pressurization"),

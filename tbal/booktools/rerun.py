@@ -42,10 +42,13 @@ __all__ = [
     "find_chapter",
     "parameters",
     "parameters_frame",
+    "unit_of",
+    "describe",
     "coerce",
     "check_parameters",
     "to_html",
     "rerun",
+    "KERNEL_ARGUMENTS",
 ]
 
 
@@ -241,11 +244,70 @@ def parameters_frame(chapter: str | Path) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns ``name, type, default, help``.
+        Columns ``name, type, default, unit, help``: the unit is read from the
+        name's suffix, the help is the assignment's comment or, without one, a
+        description made from the name.
     """
-    rows = [(p.name, p.type_name, repr(p.default), p.help) for p in parameters(chapter).values()]
-    return pd.DataFrame(rows, columns=["name", "type", "default", "help"])
+    rows = [(p.name, p.type_name, repr(p.default), unit_of(p.name), p.help or describe(p.name))
+            for p in parameters(chapter).values()]
+    return pd.DataFrame(rows, columns=["name", "type", "default", "unit", "help"])
 
+
+#: the unit suffixes of the chapters' parameter names, longest first.
+_UNIT_SUFFIXES = (
+    ("_lb_ft3", "lb/ft³"), ("_slug_ft3", "slug/ft³"), ("_ft3", "ft³"), ("_ft2", "ft²"),
+    ("_fps", "ft/s"), ("_knots", "knots"), ("_kts", "knots"), ("_deg", "deg"),
+    ("_rad_s", "rad/s"), ("_rad", "rad"), ("_hr", "hr"), ("_ft", "ft"), ("_lb", "lb"),
+    ("_slug", "slug"), ("_kg", "kg"), ("_m", "m"), ("_s", "s"), ("_hz", "Hz"), ("_pct", "%"),
+)
+
+
+def unit_of(name: str) -> str:
+    """The unit a parameter's name ends in (``reader_altitude_ft`` → ``ft``).
+
+    Parameters
+    ----------
+    name : str
+        Parameter name.
+
+    Returns
+    -------
+    str
+        The unit, or ``""`` for a pure number or a name without a unit suffix.
+    """
+    for suffix, unit in _UNIT_SUFFIXES:
+        if name.endswith(suffix) and len(name) > len(suffix):
+            return unit
+    return ""
+
+
+def describe(name: str) -> str:
+    """A readable description of a parameter from its name (``reader_altitude_ft`` → ``reader altitude, ft``).
+
+    Parameters
+    ----------
+    name : str
+        Parameter name.
+
+    Returns
+    -------
+    str
+        Used as the ``help`` of a parameter without a comment of its own.
+    """
+    unit = unit_of(name)
+    stem = name
+    for suffix, u in _UNIT_SUFFIXES:
+        if u == unit and unit and name.endswith(suffix):
+            stem = name[: -len(suffix)]
+            break
+    text = stem.replace("_", " ").strip()
+    return f"{text}, {unit}" if unit else text
+
+
+#: arguments of the kernels :func:`rerun` starts: the kernel's own log shows only errors, so
+#: its start-up notice that a local kernel talks over TCP without encryption does not reach
+#: the user (the cells' outputs and errors are in the notebook as before).
+KERNEL_ARGUMENTS: tuple[str, ...] = ("--IPKernelApp.log_level=ERROR",)
 
 _TRUE = {"true", "yes", "1", "on"}
 _FALSE = {"false", "no", "0", "off"}
@@ -405,19 +467,23 @@ def rerun(
     Raises
     ------
     ValueError
-        If a parameter name is unknown or a value has the wrong type (nothing is
-        executed then).
+        If a parameter name is unknown or a value has the wrong type, the
+        timeout is not positive, or ``output_dir`` exists and is not a folder
+        (nothing is executed then).
     papermill.PapermillExecutionError
         If a cell of the chapter raises; the executed notebook up to that cell
         is written all the same.
     """
     import papermill
 
-    if timeout_s <= 0:
-        raise ValueError(f"timeout_s must be > 0 s, got {timeout_s:g}")
+    from ..validation import check_array
+
+    check_array(timeout_s, "timeout_s", 0.0, lo_open=True, unit="s")
     path = find_chapter(chapter)
     converted = check_parameters(path, dict(values or {}))
     out_dir = Path(output_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise ValueError(f"output folder {out_dir} exists and is not a folder; give another one")
     out_dir.mkdir(parents=True, exist_ok=True)
     notebook = out_dir / f"{path.stem}.ipynb"
     with _kernel_env():
@@ -429,6 +495,7 @@ def rerun(
             progress_bar=enabled(),
             cwd=str(path.parent),
             execution_timeout=timeout_s,
+            extra_arguments=list(KERNEL_ARGUMENTS),
         )
     page = to_html(notebook, out_dir / f"{path.stem}.html") if html else None
     return RerunResult(path, notebook, page, converted)

@@ -94,8 +94,9 @@ def gap_rows(card: pd.DataFrame, items: Sequence[str] | None = None) -> pd.DataF
     return card[keep]
 
 
-def gap_summary(card: pd.DataFrame, items: Sequence[str] | None = None) -> pd.DataFrame:
-    """The fair and off rows grouped by their explanation, one line per likely reason.
+def gap_summary(card: pd.DataFrame, items: Sequence[str] | None = None, key=None,
+                label: str = "column") -> pd.DataFrame:
+    """The fair and off rows grouped, one line per likely reason (or per group of items).
 
     Parameters
     ----------
@@ -103,26 +104,35 @@ def gap_summary(card: pd.DataFrame, items: Sequence[str] | None = None) -> pd.Da
         Output of :func:`tbal.scorecard.scorecard`.
     items : sequence of str, optional
         Only these items (see :func:`gap_rows`).
+    key : callable, optional
+        Maps a scorecard item to its group name; the rows are then grouped by report,
+        table and group (the reason shown is the first row's explanation) instead of
+        by their explanation.
+    label : str, optional
+        Heading of the group column when ``key`` is given.
 
     Returns
     -------
     pandas.DataFrame
-        Columns table, rows (fair / off), gap (%), example row, likely reason.
+        Columns table, (``label``,) rows (fair / off), gap (%), example row, likely reason.
     """
     gaps = gap_rows(card, items)
-    cols = ["table", "rows (fair / off)", "gap (%)", "example row", "likely reason"]
+    group = [label] if key is not None else []
+    cols = ["table", *group, "rows (fair / off)", "gap (%)", "example row", "likely reason"]
     if gaps.empty:
         return pd.DataFrame(columns=cols)
+    gaps = gaps.assign(gap=100 * gaps["rel_error"],
+                       kind=gaps["item"].map(key) if key is not None else gaps["explanation"])
     g = (
-        gaps.assign(gap=100 * gaps["rel_error"])
-        .groupby(["report", "table", "explanation"], sort=False)
+        gaps.groupby(["report", "table", "kind"], sort=False)
         .agg(rows=("item", "size"), fair=("status", lambda s: int((s == "fair").sum())),
              off=("status", lambda s: int((s == "off").sum())), lo=("gap", "min"),
-             hi=("gap", "max"), example=("item", "first"))
+             hi=("gap", "max"), example=("item", "first"), explanation=("explanation", "first"))
         .reset_index()
     )
     return pd.DataFrame({
         "table": g["report"] + " " + g["table"],
+        **({label: g["kind"]} if key is not None else {}),
         "rows (fair / off)": [f"{n} ({f} / {o})" for n, f, o in zip(g["rows"], g["fair"], g["off"])],
         "gap (%)": [f"{a:.1f}" if abs(a - b) < 0.05 else f"{a:.1f} – {b:.1f}"
                     for a, b in zip(g["lo"], g["hi"])],
@@ -275,50 +285,231 @@ def format_number(value: object) -> object:
     return f"{value:.4g}"
 
 
-def gap_summary_by(card: pd.DataFrame, key, items: Sequence[str] | None = None,
-                   label: str = "column") -> pd.DataFrame:
-    """The fair and off rows grouped by a key of their item (not by explanation).
+__all__ += ["format_number"]
 
-    Like :func:`gap_summary`, with one line per report, table and ``key(item)``;
-    the reason shown is the first row's explanation of each group.
+
+# --- what each row proves: headline, bases, asserted agreement, calibrations (issue 13) -------
+__all__ += ["basis_counts", "headline_facts", "outside_view", "dependent_summary",
+            "calibration_view", "held_out_view", "undeclared_calibrations"]
+
+
+def basis_counts(card: pd.DataFrame, by: Sequence[str] = ("report",)) -> pd.DataFrame:
+    """Rows per basis (``independent``, ``held-out``, ``calibrated``, ``arithmetic``).
 
     Parameters
     ----------
     card : pandas.DataFrame
         Output of :func:`tbal.scorecard.scorecard`.
-    key : callable
-        Maps a scorecard item to its group name.
-    items : sequence of str, optional
-        Only these items (see :func:`gap_rows`).
-    label : str, optional
-        Heading of the group column.
+    by : sequence of str, optional
+        Columns of ``card`` to group by (default: per report).
 
     Returns
     -------
     pandas.DataFrame
-        Columns table, ``label``, rows (fair / off), gap (%), example row, likely reason.
+        Indexed by ``by``; one column per basis in :data:`tbal.comparison.BASES` order
+        (zero where none), then ``total``.
     """
-    gaps = gap_rows(card, items)
-    cols = ["table", label, "rows (fair / off)", "gap (%)", "example row", "likely reason"]
-    if gaps.empty:
-        return pd.DataFrame(columns=cols)
-    g = (
-        gaps.assign(gap=100 * gaps["rel_error"], kind=gaps["item"].map(key))
-        .groupby(["report", "table", "kind"], sort=False)
-        .agg(rows=("item", "size"), fair=("status", lambda s: int((s == "fair").sum())),
-             off=("status", lambda s: int((s == "off").sum())), lo=("gap", "min"), hi=("gap", "max"),
-             example=("item", "first"), explanation=("explanation", "first"))
-        .reset_index()
-    )
+    from ..comparison import BASES  # layer 3, below booktools
+
+    counts = card.groupby(list(by) + ["basis"]).size().unstack(fill_value=0)
+    counts = counts.reindex(columns=list(BASES), fill_value=0).astype(int)
+    counts.columns.name = "basis"
+    counts["total"] = counts.sum(axis=1)
+    return counts
+
+
+def headline_facts(card: pd.DataFrame) -> dict[str, float]:
+    """The numbers a page quotes about a scorecard, as floats ready for ``glue``.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`tbal.scorecard.scorecard`.
+
+    Returns
+    -------
+    dict of str to float
+        ``rows`` (every row); ``headline`` (independent and held-out rows, the total of
+        :func:`tbal.scorecard.summary`) with ``headline_exact``, ``headline_close``,
+        ``headline_fair``, ``headline_off`` and ``headline_within_2pct`` (share exact or
+        close, %); the rows of each basis (``independent``, ``held_out``, ``calibrated``,
+        ``arithmetic``); ``outside`` and ``headline_outside`` (rows outside their asserted
+        agreement); ``looser_baseline`` (rows whose baseline tolerance is looser than the
+        default), ``baseline_rtol`` (the default, relative) and ``also_published`` (rows
+        whose quantity the report also prints elsewhere).
+    """
+    from ..comparison import BASELINE_RTOL, BASES, HEADLINE_BASES
+    from ..scorecard import summary
+
+    head = summary(card).sum()
+    n_head = float(head.get("total", 0))
+    facts = {"rows": float(len(card)), "headline": n_head}
+    for status in ("exact", "close", "fair", "off"):
+        facts[f"headline_{status}"] = float(head.get(status, 0))
+    facts["headline_within_2pct"] = (100 * (facts["headline_exact"] + facts["headline_close"])
+                                     / n_head if n_head else float("nan"))
+    for basis in BASES:
+        facts[basis.replace("-", "_")] = float((card["basis"] == basis).sum())
+    outside = ~card["within"].astype(bool)
+    facts["outside"] = float(outside.sum())
+    facts["headline_outside"] = float((outside & card["basis"].isin(HEADLINE_BASES)).sum())
+    facts["looser_baseline"] = float((card["baseline_rtol"] > BASELINE_RTOL).sum())
+    facts["also_published"] = float((card["also_published"].astype(str).str.strip() != "").sum())
+    facts["baseline_rtol"] = float(BASELINE_RTOL)
+    return facts
+
+
+def _error_text(rel: float, published: float, unit: str) -> str:
+    return f"{rel:.3g} {unit} (absolute)".rstrip() if published == 0 else f"{100 * rel:.3g} %"
+
+
+def outside_view(card: pd.DataFrame) -> pd.DataFrame:
+    """The rows outside their asserted agreement, each with its explanation.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`tbal.scorecard.scorecard`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns report, table, item, basis, published, computed, unit, error, asserted
+        agreement (relative in %, absolute in the unit where the published value is 0)
+        and explanation; worst first, fresh index (empty, with these columns, if none).
+    """
+    from ..scorecard import outside_agreement
+
+    rows = outside_agreement(card).sort_values("rel_error", ascending=False)
     return pd.DataFrame({
-        "table": g["report"] + " " + g["table"],
-        label: g["kind"],
-        "rows (fair / off)": [f"{n} ({f} / {o})" for n, f, o in zip(g["rows"], g["fair"], g["off"])],
-        "gap (%)": [f"{a:.1f}" if abs(a - b) < 0.05 else f"{a:.1f} – {b:.1f}"
-                    for a, b in zip(g["lo"], g["hi"])],
-        "example row": g["example"],
-        "likely reason": g["explanation"],
-    }, columns=cols)
+        "report": rows["report"], "table": rows["table"], "item": rows["item"],
+        "basis": rows["basis"],
+        "published": rows["published"].map(format_number),
+        "computed": rows["computed"].map(format_number), "unit": rows["unit"],
+        "error": [_error_text(e, p, u) for e, p, u in
+                  zip(rows["rel_error"], rows["published"], rows["unit"])],
+        "asserted agreement": [_error_text(t, p, u) for t, p, u in
+                               zip(rows["tolerance"], rows["published"], rows["unit"])],
+        "explanation": rows["explanation"],
+    }, columns=["report", "table", "item", "basis", "published", "computed", "unit", "error",
+                "asserted agreement", "explanation"]).reset_index(drop=True)
 
 
-__all__ += ["format_number", "gap_summary_by"]
+def dependent_summary(card: pd.DataFrame) -> pd.DataFrame:
+    """The rows that are not independent, grouped by what they depend on.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`tbal.scorecard.scorecard`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One line per basis, report, table and calibration (or relation): ``rows`` and
+        ``largest error (%)``; fresh index (empty, with these columns, if every row is
+        independent).
+    """
+    cols = ["basis", "report", "table", "calibration or relation", "rows", "largest error (%)"]
+    dep = card[card["basis"] != "independent"]
+    if dep.empty:
+        return pd.DataFrame(columns=cols)
+    g = (dep.groupby(["basis", "report", "table", "calibration"], sort=True)
+         .agg(rows=("item", "size"), worst=("rel_error", "max")).reset_index())
+    g["worst"] = (100 * g["worst"]).round(3)
+    g.columns = cols
+    return g
+
+
+def calibration_view(cals: pd.DataFrame) -> pd.DataFrame:
+    """The declared calibrations as a readable table.
+
+    Parameters
+    ----------
+    cals : pandas.DataFrame
+        Output of :func:`tbal.scorecard.calibrations`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by name; columns report, value, inferred from, reproduces, held-out
+        evidence, where in tbal, rows, held-out rows, largest held-out error (%).
+    """
+    view = cals.rename(columns={
+        "inferred_from": "inferred from", "held_out": "held-out evidence",
+        "module": "where in tbal", "held_out_rows": "held-out rows",
+        "held_out_max_error_pct": "largest held-out error (%)"})
+    cols = ["name", "report", "value", "inferred from", "reproduces", "held-out evidence",
+            "where in tbal", "rows", "held-out rows", "largest held-out error (%)"]
+    return view.reindex(columns=cols).set_index("name")
+
+
+def held_out_view(card: pd.DataFrame) -> pd.DataFrame:
+    """The held-out rows, by calibration, with their errors.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`tbal.scorecard.scorecard`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns calibration, report, table, item, published, computed, unit, error,
+        status and whether the row is within its asserted agreement; fresh index.
+    """
+    rows = card[card["basis"] == "held-out"].sort_values(["calibration", "report", "table"],
+                                                        kind="stable")
+    return pd.DataFrame({
+        "calibration": rows["calibration"], "report": rows["report"], "table": rows["table"],
+        "item": rows["item"], "published": rows["published"].map(format_number),
+        "computed": rows["computed"].map(format_number), "unit": rows["unit"],
+        "error": [_error_text(e, p, u) for e, p, u in
+                  zip(rows["rel_error"], rows["published"], rows["unit"])],
+        "status": rows["status"], "within asserted agreement": rows["within"].astype(bool),
+    }, columns=["calibration", "report", "table", "item", "published", "computed", "unit",
+                "error", "status", "within asserted agreement"]).reset_index(drop=True)
+
+
+def undeclared_calibrations(card: pd.DataFrame, cals: pd.DataFrame) -> pd.DataFrame:
+    """Held-out and calibrated rows whose calibration is not declared.
+
+    Parameters
+    ----------
+    card : pandas.DataFrame
+        Output of :func:`tbal.scorecard.scorecard`.
+    cals : pandas.DataFrame
+        The declared calibrations (a ``name`` column, e.g.
+        :func:`tbal.scorecard.calibrations`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns report, table, item, basis, calibration of those rows; fresh index.
+    """
+    dep = card[card["basis"].isin(["held-out", "calibrated"])]
+    bad = dep[~dep["calibration"].isin(set(cals["name"]))]
+    return bad[["report", "table", "item", "basis", "calibration"]].reset_index(drop=True)
+
+
+__all__ += ["drift_map"]
+
+
+def drift_map() -> pd.DataFrame:
+    """Which scored tables a 1 % change of each core input moves (``tbal/data/drift_map.csv``).
+
+    The map is produced by the drift tests (``tests/test_drift.py``), which change each
+    input by 1 % wherever tbal uses it, recompute every report that can depend on it and
+    fail when the committed map no longer matches.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by input; one column per report (the tables whose rows leave their baseline,
+        ``none``, or ``cannot depend`` when no reproduction of that report imports the
+        changed module) and the chapters that show those tables.
+    """
+    from importlib import resources
+
+    with (resources.files("tbal") / "data" / "drift_map.csv").open("r", encoding="utf-8") as fh:
+        return pd.read_csv(fh, keep_default_na=False).set_index("input")

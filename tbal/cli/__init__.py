@@ -5,7 +5,13 @@ Every command prints a readable table by default and takes
 shows each command's options with an example.  Bad input (an altitude outside
 the atmosphere model, a case file with a wrong field, an unknown chapter
 parameter) ends the command with exit status 2 and a one-line message naming
-what is wrong.
+what is wrong: the flag as typed (``--step-ft must lie in (0, inf) ft; got 0
+ft``), or the file and field of a deck.  The same single error path
+(:func:`tbal.cli.entry.main`) turns a failure to write ``-o`` or standard
+output, a deck that is not UTF-8 and a numerical failure in numpy or scipy
+into such a line; no command prints a traceback.  Sweeps are capped before
+anything is allocated (``--max-points``), and deck fields the command does not
+use are named in a warning.
 
 Modules:
 

@@ -8,10 +8,11 @@ numpy, pandas and the physics modules are imported only when a command runs.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from typing import IO, TYPE_CHECKING, Sequence
 
-from .options import add_command
+from .options import MAX_POINTS, add_command, check_flag, check_points
 from .output import emit, emit_sections
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
@@ -63,16 +64,26 @@ def add_cases(sub: argparse._SubParsersAction) -> None:
 
 
 def _altitudes(args: argparse.Namespace) -> np.ndarray:
+    """The altitudes a command line asks for, checked (and capped) before any array is made."""
     import numpy as np
 
+    from .. import atmosphere
+
+    lo, hi = atmosphere.MIN_ALTITUDE_FT, atmosphere.MAX_ALTITUDE_FT
+    cap = int(check_flag(args.max_points, "--max-points", 1))
     if args.altitude_ft:
+        check_points(len(args.altitude_ft), "--altitude-ft", cap)
+        for h in args.altitude_ft:
+            check_flag(h, "--altitude-ft", lo, hi, unit="ft")
         return np.asarray(args.altitude_ft, dtype=float)
-    if args.step_ft <= 0:
-        raise ValueError(f"--step-ft must be > 0 ft, got {args.step_ft:g}")
-    if args.to_ft < args.from_ft:
-        raise ValueError(f"--to-ft ({args.to_ft:g}) must be >= --from-ft ({args.from_ft:g})")
-    n = int(np.floor((args.to_ft - args.from_ft) / args.step_ft + 1e-9)) + 1
-    return args.from_ft + args.step_ft * np.arange(n)
+    first = check_flag(args.from_ft, "--from-ft", lo, hi, unit="ft")
+    last = check_flag(args.to_ft, "--to-ft", lo, hi, unit="ft")
+    step = check_flag(args.step_ft, "--step-ft", 0.0, lo_open=True, unit="ft")
+    if last < first:
+        raise ValueError(f"--to-ft ({last:g} ft) must be >= --from-ft ({first:g} ft)")
+    n = math.floor((last - first) / step + 1e-9) + 1  # a Python number: nothing allocated yet
+    check_points(n, f"--from-ft {first:g} --to-ft {last:g} --step-ft {step:g}", cap)
+    return first + step * np.arange(n)
 
 
 def atmosphere_table(altitudes_ft: Sequence[float], purity: float = 1.0) -> pd.DataFrame:
@@ -115,6 +126,7 @@ def atmosphere_table(altitudes_ft: Sequence[float], purity: float = 1.0) -> pd.D
 
 
 def _cmd_atmosphere(args: argparse.Namespace, out: IO[str]) -> int:
+    check_flag(args.purity, "--purity", 0.0, 1.0, lo_open=True)
     emit(atmosphere_table(_altitudes(args), args.purity), args.format, out)
     return 0
 
@@ -144,6 +156,10 @@ def add_atmosphere(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--step-ft", type=float, default=1000.0, help="altitude step of a sweep, ft")
     p.add_argument(
         "--purity", type=float, default=1.0, help="helium purity, volume fraction in (0, 1]"
+    )
+    p.add_argument(
+        "--max-points", type=int, default=MAX_POINTS, metavar="N",
+        help="largest number of altitudes to tabulate; raise it deliberately for a finer sweep",
     )
 
 

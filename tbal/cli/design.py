@@ -8,7 +8,8 @@ physics modules are imported only when a command runs.
 from __future__ import annotations
 
 import argparse
-from typing import IO, TYPE_CHECKING, Any
+import sys
+from typing import IO, TYPE_CHECKING, Any, Sequence
 
 from .options import add_case_options, add_command, case_from_args
 from .output import emit, emit_sections
@@ -18,7 +19,7 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
 
     from ..sizing import SystemSummary
 
-__all__ = ["add_commands", "system_frame", "cable_inputs"]
+__all__ = ["add_commands", "system_frame", "cable_inputs", "report_checks"]
 
 _KINDS = ("r1_system",)
 _SYSTEM_FLAGS = {
@@ -45,6 +46,39 @@ def _add_system_flags(p: argparse.ArgumentParser, volume: bool = True) -> None:
                    help="fraction a listed Amgal size may fall short of SF × T (R1: 0.05)")
 
 
+def report_checks(command: str, reasons: Sequence[str], notes: Sequence[str],
+                  strict: bool) -> int:
+    """Print failed checks and extrapolation notes on stderr; the exit status they give.
+
+    Parameters
+    ----------
+    command : str
+        Command name, for the message prefix.
+    reasons : sequence of str
+        Engineering checks the design fails.
+    notes : sequence of str
+        Models used beyond the reports' data.
+    strict : bool
+        Whether a failed check makes the command fail (``--strict``).
+
+    Returns
+    -------
+    int
+        1 when ``strict`` and a check failed, else 0.
+    """
+    for n in dict.fromkeys(notes):
+        print(f"tbal {command}: note: extrapolated: {n}", file=sys.stderr)
+    for r in dict.fromkeys(reasons):
+        print(f"tbal {command}: WARNING: design check failed: {r}", file=sys.stderr)
+    return 1 if (strict and reasons) else 0
+
+
+def _add_strict(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--strict", action="store_true",
+                   help="exit with status 1 when a design check fails (they are always "
+                   "printed on stderr)")
+
+
 def _flags(volume: bool = True) -> dict[str, str]:
     return {k: v for k, v in _SYSTEM_FLAGS.items() if volume or k != "volume_ft3"}
 
@@ -63,17 +97,21 @@ def system_frame(summary: SystemSummary) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns ``item, value``: the Table XII and XIV quantities, then the
-        ``issues`` if the system does not work.
+        Columns ``item, value``: the Table XII and XIV quantities (the cable
+        rows only when a cable was solved), ``feasible``, ``extrapolated``, then
+        each failed check (``issue``) and extrapolation note.
     """
     import pandas as pd
 
     row = summary.to_frame().iloc[0]
+    if summary.cable is None:
+        row = row[[k for k in row.index if not str(k).startswith("cable_")]]
     out = pd.DataFrame({"item": row.index, "value": [_text(v) for v in row.values]})
-    if summary.issues:
-        extra = pd.DataFrame({"item": ["issue"] * len(summary.issues), "value": list(summary.issues)})
-        out = pd.concat([out, extra], ignore_index=True)
-    return out
+    items = [("feasible", str(summary.feasible)), ("extrapolated", str(summary.extrapolated))]
+    items += [("issue", i) for i in summary.issues]
+    items += [("extrapolation", n) for n in summary.extrapolation]
+    extra = pd.DataFrame(items, columns=["item", "value"])
+    return pd.concat([out, extra], ignore_index=True)
 
 
 def _text(v: object) -> str:
@@ -92,9 +130,14 @@ def _cmd_system(args: argparse.Namespace, out: IO[str]) -> int:
     if args.format == "table":
         emit(system_frame(summary), "table", out)
     else:
-        frame = summary.to_frame().assign(issues="; ".join(summary.issues))
+        frame = summary.to_frame()
+        if summary.cable is None:
+            frame = frame[[c for c in frame.columns if not c.startswith("cable_")]]
+        frame = frame.assign(feasible=summary.feasible, extrapolated=summary.extrapolated,
+                             issues="; ".join(summary.issues),
+                             extrapolation="; ".join(summary.extrapolation))
         emit(frame, args.format, out)
-    return 0
+    return report_checks("system", summary.issues, summary.extrapolation, args.strict)
 
 
 # ----------------------------------------------------------------------------- weight
@@ -113,9 +156,29 @@ def _cmd_weight(args: argparse.Namespace, out: IO[str]) -> int:
         kwargs["wind_knots"] = args.wind_knots
     if args.alpha_deg is not None:
         kwargs["alpha_deg"] = args.alpha_deg
-    frame = weights.balloon_weight(**kwargs).to_frame().reset_index()
+    try:
+        wb = weights.balloon_weight(**kwargs)
+    except ValueError as exc:
+        flag = ("--alpha-deg" if args.alpha_deg is not None else
+                "--wind-knots" if args.wind_knots is not None else "")
+        if flag and str(exc).startswith("angle of attack"):
+            raise ValueError(f"{flag}: {exc}") from None
+        raise
+    frame = wb.to_frame().reset_index()
     emit(frame, args.format, out)
-    return 0
+    from .. import atmosphere, shapes
+
+    shape = shapes.get(kwargs["shape"])
+    h = float(wb.altitude_ft)
+    gross = float(shape.helium_volume_ft3(shape.geometry(float(wb.volume_ft3), h))) * float(
+        atmosphere.helium_unit_lift(h, weights.HELIUM_PURITY))
+    reasons = []
+    if gross <= float(wb.total_lb) + float(wb.payload_lb):
+        reasons.append(
+            f"no net static lift: gross lift {gross:,.0f} lb does not exceed the "
+            f"{float(wb.total_lb):,.0f} lb balloon weight plus the {float(wb.payload_lb):,.0f} "
+            f"lb payload")
+    return report_checks("weight", reasons, wb.extrapolation, args.strict)
 
 
 # ----------------------------------------------------------------------------- size
@@ -143,24 +206,31 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
         "amgal_shortfall", 0.0)
     rows = []
     grid = [(h, p) for h in altitudes for p in payloads]
+    reasons: list[str] = []
+    notes: list[str] = []
     for h, p in progress(grid, desc="static solutions", unit="case"):
         try:
-            v = sizing.minimum_static_volume(
+            r = sizing.size(
                 shape, float(h), float(p), tether_kind, excess_buoyancy=args.excess_buoyancy,
                 amgal_shortfall=shortfall, tether_strength_lb=args.tether_strength_lb,
             )
-            note = ""
+            v, note, feas, extra = r.volume_ft3, "; ".join(r.reasons), r.feasible, r.extrapolated
+            where = f"{float(h):g} ft, {float(p):g} lb: "
+            reasons += [where + x for x in r.reasons]
+            notes += [where + x for x in r.extrapolation]
         except ValueError as exc:
             if len(grid) == 1:
                 raise
-            v, note = float("nan"), str(exc)
-        rows.append((shape, tether_kind, float(h), float(p), args.excess_buoyancy, v, note))
+            v, note, feas, extra = float("nan"), str(exc), False, False
+        rows.append((shape, tether_kind, float(h), float(p), args.excess_buoyancy, v, feas,
+                     extra, note))
     frame = pd.DataFrame(rows, columns=["shape", "tether_kind", "altitude_ft", "payload_lb",
-                                        "excess_buoyancy", "minimum_volume_ft3", "note"])
+                                        "excess_buoyancy", "minimum_volume_ft3", "feasible",
+                                        "extrapolated", "note"])
     if not frame["note"].any():
         frame = frame.drop(columns="note")
     emit(frame, args.format, out)
-    return 0
+    return report_checks("size", reasons, notes, args.strict)
 
 
 # ----------------------------------------------------------------------------- cable
@@ -177,7 +247,10 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
     Returns
     -------
     dict
-        ``tether, top_altitude_ft, lift_lb, drag_lb`` (lb, ft).
+        ``tether, top_altitude_ft, lift_lb, drag_lb`` (lb, ft); with ``--case``
+        also ``kind`` and ``extrapolation``.  The deck's balloon loads are
+        computed at the wind scaled by ``--wind-scale`` (lift and drag at the
+        new dynamic pressure and trim).
 
     Raises
     ------
@@ -185,18 +258,26 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
         If a value is neither in the deck nor given as a flag, or the deck's
         system has no tether strong enough.
     """
-    from .. import sizing, tethers
+    from .. import aero, sizing, tethers
 
     found: dict = {}
     if args.case:
         case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
         summary = sizing.system(**case.section("system"), solve_cable=False)
-        survival = args.wind == "survival"
+        scale = float(getattr(args, "wind_scale", 1.0))
+        v = scale * aero.design_wind_knots(summary.altitude_ft, args.wind)
+        try:
+            loads = aero.loads(summary.shape, summary.volume_ft3, summary.altitude_ft, args.wind,
+                               wind_knots=v)
+        except ValueError as exc:
+            raise ValueError(f"--wind-scale {scale:g} ({float(v):.4g} knots): {exc}") from None
         found = {
             "tether": summary.tether,
+            "kind": summary.tether_kind,
             "top_altitude_ft": summary.altitude_ft,
-            "lift_lb": summary.total_lift_survival_lb if survival else summary.total_lift_operational_lb,
-            "drag_lb": (summary.survival if survival else summary.operational).drag_lb,
+            "lift_lb": summary.net_static_lift_lb + float(loads.lift_lb),
+            "drag_lb": float(loads.drag_lb),
+            "extrapolation": loads.extrapolation,
         }
         if summary.tether is None and args.breaking_strength_lb is None:
             raise ValueError(f"{case.name}: {'; '.join(summary.issues)}")
@@ -206,7 +287,8 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
     for name in ("top_altitude_ft", "lift_lb", "drag_lb"):
         if getattr(args, name) is not None:
             found[name] = getattr(args, name)
-    missing = [n for n in ("tether", "top_altitude_ft", "lift_lb", "drag_lb") if n not in found]
+    missing = [n for n in ("tether", "top_altitude_ft", "lift_lb", "drag_lb")
+               if found.get(n) is None]
     if missing:
         flags = {"tether": "--breaking-strength-lb"}
         raise ValueError(
@@ -219,45 +301,71 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
 def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
     import pandas as pd
 
-    from .. import cable, wind
+    from .. import cable, sizing_rules, wind
 
+    scale = args.wind_scale
+    if not 0.0 <= scale < float("inf"):
+        raise ValueError(f"--wind-scale must be in [0, inf); got {scale:g}")
+    if scale != 1.0 and (args.lift_lb is not None or args.drag_lb is not None):
+        raise ValueError(
+            "--wind-scale also scales the balloon's aerodynamic loads, which --lift-lb/--drag-lb "
+            "fix: give the loads at the scaled wind, or use --case so they are recomputed")
     inputs = cable_inputs(args)
     profile = wind.survival_wind_fps if args.wind == "survival" else wind.operational_wind_fps
-    scale = args.wind_scale
-    if scale < 0:
-        raise ValueError(f"--wind-scale must be >= 0, got {scale:g}")
-    sol = cable.solve(
-        inputs["tether"], float(inputs["top_altitude_ft"]), float(inputs["lift_lb"]),
-        float(inputs["drag_lb"]), wind_fps=lambda h: scale * profile(h), cd=args.cd,
-        method=args.method, step_ft=args.step_ft, ground_altitude_ft=args.ground_altitude_ft,
-    )
+    kind = args.tether if args.breaking_strength_lb is not None else inputs.get("kind", args.tether)
+    sf = (args.safety_factor if args.safety_factor is not None
+          else sizing_rules.safety_factor(kind))
+    top = float(inputs["top_altitude_ft"])
+    if args.step_ft is not None and not args.step_ft > 0:
+        raise ValueError(f"--step-ft must be > 0 ft; got {args.step_ft:g}")
+    try:
+        sol = cable.solve(
+            inputs["tether"], top, float(inputs["lift_lb"]),
+            float(inputs["drag_lb"]), wind_fps=lambda h: scale * profile(h), cd=args.cd,
+            method=args.method, step_ft=args.step_ft, ground_altitude_ft=args.ground_altitude_ft,
+            safety_factor=sf,
+        )
+    except ValueError as exc:
+        msg = str(exc)
+        for name in ("step_ft", "lift_lb", "drag_lb", "ground_altitude_ft", "top_altitude_ft",
+                     "safety_factor", "cd"):
+            msg = msg.replace(name, "--" + name.replace("_", "-"))
+        if args.top_altitude_ft is None and getattr(args, "altitude_ft", None) is not None:
+            msg = msg.replace("--top-altitude-ft", "--top-altitude-ft (the deck's altitude, given "
+                              "by --altitude-ft)", 1)
+        raise ValueError(msg) from None
     t = inputs["tether"]
-    summary = pd.DataFrame(
-        [
-            ("tether", t.name, ""),
-            ("tether diameter", f"{12 * t.diameter_ft:.4g}", "in"),
-            ("tether weight", f"{1000 * t.weight_lb_per_ft:.4g}", "lb/1000 ft"),
-            ("balloon altitude", f"{inputs['top_altitude_ft']:.6g}", "ft"),
-            ("top lift L_N", f"{inputs['lift_lb']:.6g}", "lb"),
-            ("top drag D", f"{inputs['drag_lb']:.6g}", "lb"),
-            ("wind", f"{args.wind} x {scale:g}", ""),
-            ("cable length", f"{sol.length_ft:.6g}", "ft"),
-            ("downwind excursion", f"{sol.downwind_ft:.6g}", "ft"),
-            ("bottom angle from vertical", f"{sol.bottom_angle_deg:.4g}", "deg"),
-            ("top tension", f"{sol.top_tension_lb:.6g}", "lb"),
-            ("bottom tension", f"{sol.bottom_tension_lb:.6g}", "lb"),
-            ("cable weight", f"{sol.tether_weight_lb:.6g}", "lb"),
-            ("reached the ground", str(sol.reached_ground), ""),
-            ("turns horizontal at",
-             "" if sol.horizontal_at_ft is None else f"{sol.horizontal_at_ft:.6g}", "ft"),
-        ],
-        columns=["item", "value", "unit"],
-    )
+    rows = [
+        ("tether", t.name, ""),
+        ("tether diameter", f"{12 * t.diameter_ft:.4g}", "in"),
+        ("tether weight", f"{1000 * t.weight_lb_per_ft:.4g}", "lb/1000 ft"),
+        ("breaking strength", f"{t.breaking_strength_lb:.6g}", "lb"),
+        ("safety factor", f"{sf:g}", ""),
+        ("allowed tension", f"{sol.allowed_tension_lb:.6g}", "lb"),
+        ("balloon altitude", f"{top:.6g}", "ft"),
+        ("top lift L_N", f"{inputs['lift_lb']:.6g}", "lb"),
+        ("top drag D", f"{inputs['drag_lb']:.6g}", "lb"),
+        ("wind", f"{args.wind} x {scale:g}", ""),
+        ("cable length", f"{sol.length_ft:.6g}", "ft"),
+        ("downwind excursion", f"{sol.downwind_ft:.6g}", "ft"),
+        ("bottom angle from vertical", f"{sol.bottom_angle_deg:.4g}", "deg"),
+        ("top tension", f"{sol.top_tension_lb:.6g}", "lb"),
+        ("bottom tension", f"{sol.bottom_tension_lb:.6g}", "lb"),
+        ("cable weight", f"{sol.tether_weight_lb:.6g}", "lb"),
+        ("reached the ground", str(sol.reached_ground), ""),
+    ]
+    if sol.horizontal_at_ft is not None:
+        rows.append(("turns horizontal at", f"{sol.horizontal_at_ft:.6g}", "ft"))
+    rows.append(("feasible", str(sol.feasible), ""))
+    rows += [("issue", r, "") for r in sol.reasons]
+    notes = tuple(inputs.get("extrapolation", ()))
+    rows += [("extrapolation", n, "") for n in notes]
+    summary = pd.DataFrame(rows, columns=["item", "value", "unit"])
     if args.profile:
         emit_sections({"cable": summary, "profile": sol.to_frame()}, args.format, out)
     else:
         emit(summary, args.format, out)
-    return 0
+    return report_checks("cable", sol.reasons, notes, args.strict)
 
 
 # ----------------------------------------------------------------------------- registration
@@ -289,13 +397,19 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--drag-lb", type=float, help="balloon drag at the cable top D, lb")
     p.add_argument("--wind", choices=("operational", "survival"), default="operational",
                    help="R1 wind profile (with --case also selects the loads)")
-    p.add_argument("--wind-scale", type=float, default=1.0, help="factor on the wind speed")
+    p.add_argument("--wind-scale", type=float, default=1.0,
+                   help="factor on the wind speed, on the cable and (with --case) on the "
+                   "balloon's lift and drag")
+    p.add_argument("--safety-factor", type=float,
+                   help="factor of safety of the tension checks (default R1's: NOLARO 2.0, "
+                   "Amgal 1.5)")
     p.add_argument("--method", choices=("difference", "ode"), default="difference",
                    help="R1's difference scheme or adaptive ODE integration")
     p.add_argument("--step-ft", type=float, help="cable length per step, ft (default 200)")
     p.add_argument("--ground-altitude-ft", type=float, default=0.0, help="tether site altitude, ft")
     p.add_argument("--cd", type=float, default=1.1, help="cable drag coefficient")
     p.add_argument("--profile", action="store_true", help="also print the profile, step by step")
+    _add_strict(p)
 
     p = add_command(
         sub, "weight",
@@ -307,6 +421,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _add_system_flags(p)
     p.add_argument("--wind-knots", type=float, help="design wind, knots (default: R1 survival)")
     p.add_argument("--alpha-deg", type=float, help="angle of attack, deg (default: trim)")
+    _add_strict(p)
 
     p = add_command(
         sub, "system",
@@ -319,6 +434,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     _add_system_flags(p)
     p.add_argument("--no-cable", action="store_true", help="skip the cable profile")
+    _add_strict(p)
 
     p = add_command(
         sub, "size",
@@ -337,3 +453,4 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--amgal-shortfall", type=float, help="as for 'tbal system'")
     p.add_argument("--tether-strength-lb", type=float,
                    help="hold the tether at the Amgal size of this strength, lb")
+    _add_strict(p)

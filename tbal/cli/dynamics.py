@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 from typing import IO, TYPE_CHECKING, Sequence
 
-from .options import add_case_options, add_command, case_from_args
+from .options import add_case_options, add_command, case_from_args, warn_unused
 from .output import emit
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
@@ -16,12 +16,19 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
 
     from ..cases import Case
 
-__all__ = ["add_commands", "modes_frame"]
+__all__ = ["R3_UNITS", "R4_MODAL_UNUSED", "add_commands", "modes_frame"]
 
 _KINDS = ("r3_flight_test", "r4_linked_balloon")
 _R3_SUMMARY = ["real", "imag", "natural_frequency", "damped_frequency", "damping_ratio",
                "time_to_half", "label"]
+#: the R3 columns printed with their units (1/s, rad/s, s).
+R3_UNITS = {"real": "real_1_s", "imag": "imag_rad_s", "natural_frequency": "natural_frequency_rad_s",
+            "damped_frequency": "damped_frequency_rad_s", "time_to_half": "time_to_half_s"}
 _R4_SUMMARY = ["frequency_rad_s", "period_s"]
+#: fields of an R4 deck that do not enter the modal analysis (gust forcing, damping,
+#: buoyancy and thermodynamics); tests/test_cli.py checks the list by perturbing each field.
+R4_MODAL_UNUSED = ("eps1", "eps2", "V_b", "D", "rho_a", "rho_h", "mu_a", "mu_h", "alpha",
+                   "c1", "c2", "c3", "C1_0", "C2_0", "C3_0", "P0", "gamma_h")
 
 
 def modes_frame(case: Case, planes: Sequence[int] = (1, 2, 3),
@@ -43,9 +50,10 @@ def modes_frame(case: Case, planes: Sequence[int] = (1, 2, 3),
     Returns
     -------
     pandas.DataFrame
-        R3: ``motion, root`` and the root's real and imaginary parts (1/s),
-        natural and damped frequency (rad/s), damping ratio, time to half or
-        double amplitude (s) and label; R4: ``plane, mode``, frequency (rad/s)
+        R3: ``motion, root`` and the root's real and imaginary parts
+        (``real_1_s``, ``imag_rad_s``), natural and damped frequency (rad/s),
+        damping ratio, time to half (or, for a growing root, double) amplitude
+        (``time_to_half_s``) and label; R4: ``plane, mode``, frequency (rad/s)
         and period (s); mode shapes when asked.
     """
     import pandas as pd
@@ -59,7 +67,7 @@ def modes_frame(case: Case, planes: Sequence[int] = (1, 2, 3),
             model = tethered.longitudinal(system) if motion == "longitudinal" else tethered.lateral(system)
             df = model.modes().reset_index()
             cols = ["root"] + (list(df.columns.drop("root")) if shapes else _R3_SUMMARY)
-            frames.append(df[cols].assign(motion=motion))
+            frames.append(df[cols].assign(motion=motion).rename(columns=R3_UNITS))
         lead = ["motion"]
     else:
         for plane in planes:
@@ -73,6 +81,10 @@ def modes_frame(case: Case, planes: Sequence[int] = (1, 2, 3),
 
 def _cmd_modes(args: argparse.Namespace, out: IO[str]) -> int:
     case = case_from_args(args, _KINDS)
+    if case.kind == "r4_linked_balloon":
+        given = [item.partition("=")[0].strip() for item in args.set]
+        warn_unused(args, case, [f"system.{f}" for f in R4_MODAL_UNUSED], "the modal analysis",
+                    given)
     motions = args.motion or ("longitudinal", "lateral")
     planes = args.plane or (1, 2, 3)
     emit(modes_frame(case, planes, motions, args.shapes), args.format, out)

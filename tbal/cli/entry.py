@@ -3,15 +3,28 @@
 Building the parser imports only :mod:`argparse` and the command modules,
 which import numpy, pandas and the physics when a command runs, so
 ``tbal --help`` is fast.
+
+:func:`main` is the single error path of every command: before a command
+runs, every number given on the command line is checked to be finite
+(:func:`tbal.cli.options.check_finite_flags`); whatever the command raises
+(a ``ValueError`` from a range check or a deck, an ``OSError`` writing
+``-o`` or standard output, a numerical failure in numpy or scipy) ends it
+with one line ``tbal COMMAND: error: ...`` on standard error (see
+:func:`tbal.cli.output.error_text`) and exit status 2, never a traceback.
+Set ``TBAL_DEBUG=1`` to see the traceback of an unexpected error.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import warnings
 from typing import IO, Sequence
 
 from . import data, design, dynamics, rerun
+from .options import check_finite_flags, command_parser, flags_given, numeric_inputs
+from .output import error_text
 
 __all__ = ["build_parser", "main"]
 
@@ -42,6 +55,14 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _silence_stdout() -> None:
+    """Point file descriptor 1 at /dev/null so the interpreter's last flush cannot fail."""
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # pragma: no cover - no real stdout
+        pass
+
+
 def main(argv: Sequence[str] | None = None, out: IO[str] | None = None) -> int:
     """Run the command line.
 
@@ -56,21 +77,40 @@ def main(argv: Sequence[str] | None = None, out: IO[str] | None = None) -> int:
     -------
     int
         Exit status: 0 on success, 1 if ``scorecard --check`` found rows outside
-        tolerance, 2 on a usage error or invalid input.
+        tolerance or ``rerun`` found a failing cell, 2 on a usage error or
+        invalid input (one line on standard error naming the input), 130 when
+        interrupted.
     """
     out = sys.stdout if out is None else out
+    argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(argv)  # a usage error exits with status 2 and argparse's message
     if not hasattr(args, "handler"):
         parser.print_help(out)
         return 2
+    name = f"tbal {args.command_name}"
+    sub = command_parser(parser, args.command_name)
     try:
-        return int(args.handler(args, out))
+        with warnings.catch_warnings():
+            # an overflow is never an answer: it becomes a numerical failure naming the inputs
+            warnings.filterwarnings("error", message="overflow encountered", category=RuntimeWarning)
+            check_finite_flags(sub, args)
+            status = int(args.handler(args, out))
+        out.flush()
+        return status
     except BrokenPipeError:  # e.g. piped into `head`: stop quietly
-        import os
-
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        _silence_stdout()
         return 0
-    except (ValueError, FileNotFoundError) as exc:
-        print(f"tbal {args.command_name}: error: {exc}", file=sys.stderr)
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # the single error path: one line, no traceback
+        if os.environ.get("TBAL_DEBUG"):
+            raise
+        if isinstance(exc, OSError) and out is sys.stdout and exc.errno is not None \
+                and exc.filename is None:
+            _silence_stdout()
+        given = flags_given(sub, argv)
+        text = error_text(exc, given, numeric_inputs(sub, args, given))
+        print(f"{name}: error: {text}", file=sys.stderr)
         return 2

@@ -1,22 +1,60 @@
-"""What every command shares: registering a command, and the input-deck options.
+"""What every command shares: registering a command, the input-deck options, and checks of flags.
 
 :func:`add_command` adds a subcommand with its summary, example and
 ``--format`` option; :func:`add_case_options` and :func:`case_from_args` give
 a command ``--case FILE|NAME`` and ``--set SECTION.FIELD=VALUE`` and turn them
-(and the command's own flags) into a validated :class:`tbal.cases.Case`.
+(and the command's own flags) into a validated :class:`tbal.cases.Case`,
+warning about fields the user set that the command does not use
+(:data:`UNUSED_FIELDS`).
+
+The checks every command shares, so that all report bad input the same way
+(``--step-ft must lie in (0, inf) ft; got 0 ft``): :func:`check_finite_flags`
+(run by :func:`tbal.cli.entry.main` before any command), :func:`check_flag`
+(a range, in the form of :func:`tbal.validation.check_array`) and
+:func:`check_points` (the cap on the size of a sweep, checked before anything
+is allocated; :data:`MAX_POINTS`).
 """
 
 from __future__ import annotations
 
 import argparse
-from typing import IO, TYPE_CHECKING, Callable, Sequence
+import math
+import re
+import sys
+from typing import IO, TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
 from .output import FORMATS
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
     from ..cases import Case
 
-__all__ = ["Handler", "add_command", "add_case_options", "case_from_args"]
+__all__ = [
+    "Handler",
+    "MAX_POINTS",
+    "UNUSED_FIELDS",
+    "add_command",
+    "add_case_options",
+    "case_from_args",
+    "check_finite_flags",
+    "check_flag",
+    "check_points",
+    "command_parser",
+    "flag_name",
+    "flags_given",
+    "numeric_inputs",
+    "warn_unused",
+]
+
+#: default cap on the number of points (rows, steps, samples) a command computes;
+#: a command's ``--max-points`` goes past it deliberately.
+MAX_POINTS: int = 100_000
+
+#: deck fields a design command reads but does not use:
+#: command -> (``section.field`` names, what the command computes).
+UNUSED_FIELDS: dict[str, tuple[tuple[str, ...], str]] = {
+    "weight": (("system.tether_kind", "system.amgal_shortfall"), "the balloon weight"),
+    "size": (("system.volume_ft3", "system.operating_time_hr"), "the minimum static volume"),
+}
 
 #: a command's function: ``handler(args, out) -> exit status``.
 Handler = Callable[[argparse.Namespace, IO[str]], int]
@@ -137,21 +175,306 @@ def case_from_args(
         if not eq:
             raise ValueError(f"--set {item!r} must be SECTION.FIELD=VALUE")
         overrides[key.strip()] = value.strip()
+    set_keys = set(overrides)
+    flag_of: dict[str, str] = {}
     for attr, key in (flags or {}).items():
         value = getattr(args, attr, None)
         if value is not None:
             overrides[key] = value
-    if args.case:
-        case = cases.load(args.case, overrides)
-    elif default_kind is not None:
-        data = cases.apply_overrides(
-            {"case": {"kind": default_kind, "name": "command line"}}, overrides
-        )
-        for section, _ in cases.schema(default_kind).sections:
-            data.setdefault(section, {})
-        case = cases.parse(data, "command line")
-    else:
-        raise ValueError(f"give --case (a deck of kind {' or '.join(kinds)}); 'tbal cases' lists them")
+            flag_of[key] = flag_name(attr)
+            set_keys.add(key)
+    try:
+        if args.case:
+            try:
+                case = cases.load(args.case, overrides)
+            except ValueError as exc:
+                text = str(exc)
+                named = text.startswith(str(args.case)) or re.match(r"\S+\.toml: ", text)
+                raise ValueError(text if named else f"--case {args.case}: {text}") from None
+        elif default_kind is not None:
+            data = cases.apply_overrides(
+                {"case": {"kind": default_kind, "name": "command line"}}, overrides
+            )
+            for section, _ in cases.schema(default_kind).sections:
+                data.setdefault(section, {})
+            case = cases.parse(data, "command line")
+        else:
+            raise ValueError(f"give --case (a deck of kind {' or '.join(kinds)}); 'tbal cases' lists them")
+    except ValueError as exc:
+        text = str(exc).removeprefix("command line: ")
+        for key, flag in flag_of.items():
+            text = text.replace(key, flag)
+        raise ValueError(text) from None
     if case.kind not in kinds:
-        raise ValueError(f"{case.path} is a {case.kind} deck; this command takes {' or '.join(kinds)}")
+        raise ValueError(f"--case {case.path} is a {case.kind} deck; this command takes "
+                         f"{' or '.join(kinds)}")
+    entry = UNUSED_FIELDS.get(getattr(args, "command_name", ""))
+    if entry is not None:
+        warn_unused(args, case, entry[0], entry[1], set_keys, flag_of)
     return case
+
+
+def _bundled_values(kind: str) -> list[dict]:
+    from .. import cases
+
+    out = []
+    for name in cases.bundled():
+        try:
+            deck = cases.load(name)
+        except ValueError:  # pragma: no cover - a broken bundled deck is tested elsewhere
+            continue
+        if deck.kind == kind:
+            out.append(deck.values)
+    return out
+
+
+def warn_unused(
+    args: argparse.Namespace,
+    case: Case,
+    unused: Sequence[str],
+    what: str,
+    set_keys: Sequence[str] = (),
+    flag_of: Mapping[str, str] | None = None,
+    err: IO[str] | None = None,
+) -> list[str]:
+    """Warn (on standard error) about deck fields the user set that a command does not use.
+
+    A field counts as set by the user when it is given with ``--set`` or a
+    flag, or when the deck is the user's own file and the field's value
+    differs from its value in every bundled deck of the same kind (the user
+    edited it).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments (``command_name`` names the command in the warning).
+    case : tbal.cases.Case
+        The validated deck.
+    unused : sequence of str
+        ``section.field`` names the command does not use.
+    what : str
+        What the command computes, for the warning ("the modal analysis").
+    set_keys : sequence of str
+        ``section.field`` names given by ``--set`` or flags.
+    flag_of : mapping of str to str, optional
+        ``section.field`` → the flag that set it, to name it in the warning.
+    err : file-like, optional
+        Where to warn; standard error by default.
+
+    Returns
+    -------
+    list of str
+        The fields warned about (as named in the warning).
+    """
+    flag_of = dict(flag_of or {})
+    keys = set(set_keys)
+    from .. import cases
+
+    own_file = bool(getattr(args, "case", None)) and str(args.case) not in cases.bundled()
+    if own_file:
+        references = _bundled_values(case.kind)
+        for key in unused:
+            section, _, name = key.partition(".")
+            if name not in case.values.get(section, {}):
+                continue
+            value = case.values[section][name]
+            if references and all(ref.get(section, {}).get(name) != value for ref in references):
+                keys.add(key)
+    found = [flag_of.get(k, k) for k in unused if k in keys]
+    if found:
+        verb = "does" if len(found) == 1 else "do"
+        print(f"tbal {getattr(args, 'command_name', '')}: warning: {', '.join(found)} {verb} not "
+              f"enter {what}; ignored", file=sys.stderr if err is None else err)
+    return found
+
+
+def command_parser(parser: argparse.ArgumentParser, name: str) -> argparse.ArgumentParser:
+    """The parser of one subcommand.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The top-level parser (:func:`tbal.cli.entry.build_parser`).
+    name : str
+        Command name.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+
+    Raises
+    ------
+    KeyError
+        If there is no such command.
+    """
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return action.choices[name]
+    raise KeyError(name)
+
+
+def flag_name(attr: str) -> str:
+    """The flag of an argument attribute: ``"altitude_ft"`` → ``"--altitude-ft"``.
+
+    Parameters
+    ----------
+    attr : str
+        Attribute name in the parsed arguments.
+
+    Returns
+    -------
+    str
+    """
+    return "--" + attr.replace("_", "-")
+
+
+def flags_given(parser: argparse.ArgumentParser, argv: Sequence[str]) -> dict[str, str]:
+    """The options of a command that appear on its command line.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    argv : sequence of str
+        The command line (without the program name).
+
+    Returns
+    -------
+    dict of str to str
+        Argument attribute → the option string used (``{"step_ft": "--step-ft"}``).
+    """
+    found: dict[str, str] = {}
+    for action in parser._actions:
+        for opt in action.option_strings:
+            if any(tok == opt or tok.startswith(opt + "=") for tok in argv):
+                found[action.dest] = max(action.option_strings, key=len)
+    return found
+
+
+def numeric_inputs(parser: argparse.ArgumentParser, args: argparse.Namespace,
+                   given: Mapping[str, str]) -> str:
+    """The numeric flags given on a command line with their values, for error messages.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    args : argparse.Namespace
+        Its parsed arguments.
+    given : mapping of str to str
+        Attribute → flag of the options on the command line (:func:`flags_given`).
+
+    Returns
+    -------
+    str
+        E.g. ``"--volume-ft3=1e+300, --payload-lb=1000"`` (``""`` if none).
+    """
+    parts = []
+    for action in parser._actions:
+        if action.dest in given and action.type in (float, int):
+            values = _values(getattr(args, action.dest, None))
+            parts.append(f"{given[action.dest]}={' '.join(f'{v:g}' for v in values)}")
+    return ", ".join(parts)
+
+
+def _values(value: Any) -> list[Any]:
+    if isinstance(value, (list, tuple)):
+        return [x for v in value for x in _values(v)]
+    return [value]
+
+
+def check_finite_flags(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """Refuse NaN and infinite values of a command's numeric flags.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    args : argparse.Namespace
+        Its parsed arguments.
+
+    Raises
+    ------
+    ValueError
+        Naming the flag, e.g. ``--payload-lb must be a finite number; got nan``.
+    """
+    for action in parser._actions:
+        if action.type not in (float, int) or not action.option_strings:
+            continue
+        for v in _values(getattr(args, action.dest, None)):
+            if isinstance(v, float) and not math.isfinite(v):
+                flag = max(action.option_strings, key=len)
+                raise ValueError(f"{flag} must be a finite number; got {v}")
+
+
+def check_flag(
+    value: float,
+    flag: str,
+    lo: float = -math.inf,
+    hi: float = math.inf,
+    *,
+    lo_open: bool = False,
+    hi_open: bool = False,
+    unit: str = "",
+) -> float:
+    """Check a flag's value against a range, in the message form every command uses.
+
+    Parameters
+    ----------
+    value : float
+        The value given.
+    flag : str
+        The flag, e.g. ``"--step-ft"``.
+    lo, hi : float
+        Bounds of the valid interval.
+    lo_open, hi_open : bool
+        Whether the respective bound is excluded.
+    unit : str
+        Unit of the value, shown in the message.
+
+    Returns
+    -------
+    float
+        The value.
+
+    Raises
+    ------
+    ValueError
+        ``"--step-ft must lie in (0, inf) ft; got 0 ft"``.
+    """
+    from ..validation import check_array
+
+    return float(check_array(value, flag, lo, hi, lo_open=lo_open, hi_open=hi_open, unit=unit))
+
+
+def check_points(n: float, what: str, cap: int, flag: str = "--max-points") -> int:
+    """Check the size of a sweep against its cap before anything is allocated.
+
+    Parameters
+    ----------
+    n : float
+        Number of points the inputs ask for (may be huge; not allocated).
+    what : str
+        Which inputs ask for them, e.g. ``"--from-ft 0 --to-ft 1e+09 --step-ft 1"``.
+    cap : int
+        The largest number allowed.
+    flag : str
+        The flag that raises the cap.
+
+    Returns
+    -------
+    int
+        ``n`` as an int.
+
+    Raises
+    ------
+    ValueError
+        Saying the cap and how to go past it deliberately.
+    """
+    if not n <= cap:
+        need = f"{math.ceil(n):d}" if math.isfinite(n) else "N"
+        raise ValueError(
+            f"{what} asks for {n:,.0f} points; the cap is {cap:,} "
+            f"(give {flag} {need} to go past it deliberately)"
+        )
+    return int(n)

@@ -1,18 +1,20 @@
-"""Output of every command: a readable table, CSV or JSON (``--format``).
+"""Output of every command: a readable table, CSV or JSON (``--format``), and error lines.
 
 numpy and pandas are imported inside the functions, so building the parser
-(``tbal --help``) stays fast.
+(``tbal --help``) stays fast.  :func:`error_text` turns whatever a command
+raised into the one line :func:`tbal.cli.entry.main` prints.
 """
 
 from __future__ import annotations
 
 import json
-from typing import IO, TYPE_CHECKING
+import re
+from typing import IO, TYPE_CHECKING, Mapping
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
     import pandas as pd
 
-__all__ = ["FORMATS", "emit", "emit_sections"]
+__all__ = ["FORMATS", "emit", "emit_sections", "error_text"]
 
 #: output formats every command accepts.
 FORMATS: tuple[str, ...] = ("table", "csv", "json")
@@ -121,3 +123,62 @@ def emit_sections(
             out.write("\n")
         out.write(f"# {title}\n" if fmt == "csv" else f"{title}\n{'-' * len(title)}\n")
         emit(frame, fmt, out, index=index)
+
+
+def _numerical(exc: BaseException) -> bool:
+    try:
+        import numpy as np
+    except ImportError:  # pragma: no cover - numpy is a dependency
+        return False
+    return isinstance(exc, (ArithmeticError, np.linalg.LinAlgError, RuntimeWarning))
+
+
+def error_text(exc: BaseException, flags: Mapping[str, str] | None = None,
+               given: str = "") -> str:
+    """The one-line message of an error a command raised.
+
+    Parameters
+    ----------
+    exc : BaseException
+        What the command raised.
+    flags : mapping of str to str, optional
+        Argument attribute → flag for the options on the command line: a
+        Python parameter name in the message (``step_ft``) is replaced by the
+        flag the user typed (``--step-ft``).
+    given : str
+        The numeric inputs of the command line (``"--volume-ft3=1e+300"``),
+        named in the message of a numerical failure, which numpy and scipy
+        report without saying which input caused it.
+
+    Returns
+    -------
+    str
+        One line: a ``ValueError``'s message; for an ``OSError`` the file and
+        the system's reason (``cannot write the output`` when it is standard
+        output); for a numerical failure in numpy or scipy, what failed and
+        that the inputs are the cause; for anything else, an internal error
+        with its type.
+    """
+    text = str(exc).strip()
+    if isinstance(exc, UnicodeDecodeError):
+        text = f"input is not UTF-8 text ({exc.reason} at byte {exc.start})"
+    elif isinstance(exc, OSError):
+        reason = exc.strerror or text
+        if exc.filename is not None:
+            target = f"{exc.filename} -> {exc.filename2}" if exc.filename2 else str(exc.filename)
+            text = f"{target}: {reason}"
+        elif exc.errno is not None:
+            text = f"cannot write the output: {reason}"
+    elif _numerical(exc):
+        inputs = f" ({given})" if given else ""
+        text = (f"numerical failure for these inputs{inputs}: {type(exc).__name__}: {text}; "
+                "check that they describe a physical system")
+    elif isinstance(exc, MemoryError):
+        text = "out of memory for these inputs; ask for fewer points"
+    elif not isinstance(exc, ValueError):
+        text = (f"internal error ({type(exc).__name__}: {text}); "
+                "set TBAL_DEBUG=1 to see where")
+    for dest, flag in (flags or {}).items():
+        if "_" in dest:
+            text = re.sub(rf"(?<![\w.\-]){re.escape(dest)}(?![\w])", flag, text)
+    return " ".join(text.split("\n")).strip() or type(exc).__name__

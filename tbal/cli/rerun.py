@@ -6,10 +6,11 @@ pandas, papermill and nbconvert are imported only when the command runs.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import IO
 
-from .options import add_command
+from .options import add_command, check_flag
 from .output import emit
 
 __all__ = ["add_commands"]
@@ -18,6 +19,7 @@ __all__ = ["add_commands"]
 def _cmd_rerun(args: argparse.Namespace, out: IO[str]) -> int:
     from ..booktools import rerun
 
+    check_flag(args.timeout_s, "--timeout-s", 0.0, lo_open=True, unit="s")
     if args.chapter is None:
         import pandas as pd
 
@@ -31,6 +33,15 @@ def _cmd_rerun(args: argparse.Namespace, out: IO[str]) -> int:
         if name in values:
             raise ValueError(f"parameter {name!r} given twice")
         values[name] = value
+    if os.path.exists(args.output_dir) and not os.path.isdir(args.output_dir):
+        raise ValueError(f"-o/--output-dir {args.output_dir} exists and is not a folder; "
+                         "give a new or existing folder")
+    rerun.check_parameters(args.chapter, values)  # before anything is written
+    try:
+        os.makedirs(args.output_dir, exist_ok=True)
+    except OSError as exc:
+        raise ValueError(f"-o/--output-dir {args.output_dir}: cannot create the folder "
+                         f"({exc.strerror or exc})") from None
     import papermill
 
     try:

@@ -7,15 +7,24 @@ rows are in :mod:`tbal.reproductions.r1_sizing`.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from functools import lru_cache
 from typing import Sequence
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import minimize_scalar
 
 from .. import published, r1_inputs, shapes, sizing, weights
+from ..shapes import PRESSURIZATION
 
 __all__ = ["table_ii_frames", "published_weights", "weight_calibration",
-           "smallest_volumes"]
+           "smallest_volumes", "WEIGHT_KEY", "WeightFit", "weight_quantities",
+           "fit_weight_inputs", "adopted_weight_fit", "held_out_weight_fit",
+           "amgal_shortfalls"]
+
+#: the columns that identify one published balloon weight (a quantity).
+WEIGHT_KEY: list[str] = ["shape", "volume_ft3", "altitude_ft", "payload_lb"]
 
 def table_ii_frames(names: Sequence[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
     """R1 Table II and tbal's geometry at 100,000 ft³ for some shapes.
@@ -145,3 +154,166 @@ def smallest_volumes(altitude_ft: float, payload_lb: float, tether_kind: str,
                 row.append(np.nan)
         out[name] = row
     return pd.DataFrame.from_dict(out, orient="index", columns=["no_excess_ft3", "excess_ft3"])
+
+
+def weight_quantities() -> pd.DataFrame:
+    """The distinct published balloon weights: the BJ 75,000 and 500,000 ft³ balloons,
+    printed in both Tables VII and XII, count once (their Table VII entry).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The :func:`published_weights` columns, one row per quantity (eighteen).
+    """
+    return published_weights().drop_duplicates(WEIGHT_KEY, keep="first").reset_index(drop=True)
+
+
+@dataclass(frozen=True)
+class WeightFit:
+    """The three weight inputs R1 leaves unstated, fitted to a set of published weights.
+
+    Attributes
+    ----------
+    operating_time_hr : float
+        Least-squares operating time at altitude of the shapes with a battery, h.
+    bj_pressurization : str
+        BJ pressurisation reading (one of :data:`tbal.shapes.PRESSURIZATION`).
+    ballonet_temperature_margin : bool
+        Reading of the lost eq. 17 (temperature term in the ballonet or not).
+    rms_log_error : float
+        RMS of ln(computed / published) over the fitted weights.
+    n : int
+        Number of weights fitted.
+    """
+
+    operating_time_hr: float
+    bj_pressurization: str
+    ballonet_temperature_margin: bool
+    rms_log_error: float
+    n: int
+
+
+def _log_errors(cases: pd.DataFrame, t: float, press: str | None, margin: bool) -> np.ndarray:
+    out = []
+    for name, g in cases.groupby("shape", sort=False):
+        kw = {"pressurization": press} if name == "bj" and press is not None else {}
+        w = weights.balloon_weight(name, g["volume_ft3"].to_numpy(), g["payload_lb"].to_numpy(),
+                                   g["altitude_ft"].to_numpy(), operating_time_hr=t,
+                                   ballonet_temperature_margin=margin, **kw).total_lb
+        out.append(np.log(np.atleast_1d(w) / g["published_lb"].to_numpy()))
+    return np.concatenate(out) if out else np.zeros(0)
+
+
+def fit_weight_inputs(cases: pd.DataFrame) -> WeightFit:
+    """Fit the operating time, the BJ pressurisation and the eq. 17 reading to weights.
+
+    For each eq. 17 reading: the operating time minimising the squared log errors of
+    the Vee and GAC 1649 weights (the shapes with a battery; bounded search 0-2,000 h),
+    and the BJ pressurisation with the least squared log error of the BJ weights;
+    the reading with the smaller total is kept.
+
+    Parameters
+    ----------
+    cases : pandas.DataFrame
+        Published weights, columns :data:`WEIGHT_KEY` and ``published_lb`` (lb).
+
+    Returns
+    -------
+    WeightFit
+        The fitted inputs.
+
+    Raises
+    ------
+    ValueError
+        If ``cases`` is empty.
+    """
+    if len(cases) == 0:
+        raise ValueError("cases must hold at least one published weight")
+    batt = cases[cases["shape"] != "bj"]
+    bj = cases[cases["shape"] == "bj"]
+    best: WeightFit | None = None
+    for margin in (True, False):
+        t = weights.OPERATING_TIME_HR
+        if len(batt):
+            t = float(minimize_scalar(lambda x: float(np.sum(_log_errors(batt, x, None, margin) ** 2)),
+                                      bounds=(0.0, 2000.0), method="bounded",
+                                      options={"xatol": 1e-3}).x)
+        press = shapes.get("bj").pressurization
+        if len(bj):
+            press = min(PRESSURIZATION,
+                        key=lambda p: float(np.sum(_log_errors(bj, t, p, margin) ** 2)))
+        lr = _log_errors(cases, t, press, margin)
+        fit = WeightFit(t, press, margin, float(np.sqrt(np.mean(lr**2))), len(cases))
+        if best is None or fit.rms_log_error < best.rms_log_error:
+            best = fit
+    assert best is not None
+    return best
+
+
+@lru_cache(maxsize=1)
+def adopted_weight_fit() -> WeightFit:
+    """:func:`fit_weight_inputs` over all eighteen published weights (the adopted readings).
+
+    Returns
+    -------
+    WeightFit
+        The fit (its operating time is the optimum behind the round
+        :data:`tbal.weights.OPERATING_TIME_HR`).
+    """
+    return fit_weight_inputs(weight_quantities())
+
+
+@lru_cache(maxsize=None)
+def held_out_weight_fit(shape: str, volume_ft3: float, altitude_ft: float,
+                        payload_lb: float) -> WeightFit:
+    """:func:`fit_weight_inputs` over every published weight except one balloon's.
+
+    Parameters
+    ----------
+    shape : str
+        Shape key of the held-out balloon.
+    volume_ft3, altitude_ft, payload_lb : float
+        Its hull volume (ft³), altitude (ft) and payload (lb).
+
+    Returns
+    -------
+    WeightFit
+        The fit to the other seventeen weights.
+
+    Raises
+    ------
+    ValueError
+        If no published weight has these inputs.
+    """
+    q = weight_quantities()
+    mine = ((q["shape"] == shape) & np.isclose(q["volume_ft3"], volume_ft3)
+            & np.isclose(q["altitude_ft"], altitude_ft) & np.isclose(q["payload_lb"], payload_lb))
+    if not mine.any():
+        raise ValueError(f"no published weight for {shape} {volume_ft3} ft³ at {altitude_ft} ft")
+    return fit_weight_inputs(q[~mine])
+
+
+def amgal_shortfalls(systems: pd.DataFrame) -> pd.DataFrame:
+    """The Amgal shortfall each Table XII wire-rope selection needs, and its leave-one-out fit.
+
+    Parameters
+    ----------
+    systems : pandas.DataFrame
+        tbal's Table XII systems (index system key, column ``tension_survival_lb``, lb).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index the Amgal systems; ``needed`` (1 − R1's size / (SF T), ≥ 0, with
+        tbal's survival tension T), ``held_out`` (the smallest allowance that
+        reproduces the other Amgal selections: their largest ``needed``),
+        ``required_lb`` (SF T, lb).
+    """
+    cases = r1_inputs.table_xii_cases()
+    keys = [k for k in cases.index if cases.loc[k, "tether_kind"] == "amgal"]
+    sf = sizing.safety_factor("amgal")
+    req = {k: sf * float(systems.loc[k, "tension_survival_lb"]) for k in keys}
+    need = {k: max(0.0, 1.0 - published.value("R1", "XII", k, "tether_breaking_strength_lb") / req[k])
+            for k in keys}
+    held = {k: max([need[j] for j in keys if j != k], default=0.0) for k in keys}
+    return pd.DataFrame({"needed": need, "held_out": held, "required_lb": req})

@@ -140,46 +140,56 @@ def mode_2_frequency_from_period() -> float:
     return float(2 * np.pi / published.value("R4", "2", "2", "period"))
 
 
-def table_2_shapes(as_printed: bool) -> np.ndarray:
+def table_2_shapes(as_printed: bool, system: LinkedBalloonSystem | None = None) -> np.ndarray:
     """R4 Table 2's eigenvectors, one column per mode.
 
     Parameters
     ----------
     as_printed : bool
-        True: the components as the OCR text prints them (0.35 and 5.2); False: the
-        corrected values of the errata.
+        True: the components as R4 prints them (mode 3 x_θ2 = 0.35, mode 4 x_θ2 = 5.2);
+        False: those two replaced by ``system``'s values rounded to the printed two figures.
+    system : LinkedBalloonSystem, optional
+        Needed when ``as_printed`` is False (R4's LACATE system).
 
     Returns
     -------
     ndarray, shape (4, 4)
         Rows ``TABLE_2_VECTOR_COLUMNS`` (ft, rad per ft of balloon motion).
+
+    Raises
+    ------
+    ValueError
+        If ``as_printed`` is False and no ``system`` is given.
     """
     w = published.wide("R4", "2")[list(TABLE_2_VECTOR_COLUMNS)].astype(float)
-    if as_printed:
-        printed = published.table("R4", "2")
-        for r in printed[printed["printed"] != ""].itertuples():
-            w.loc[r.row, r.column] = float(r.printed)
+    if not as_printed:
+        if system is None:
+            raise ValueError("system must be given when as_printed is False")
+        res = system.modal_analysis(1)
+        for mode in ("3", "4"):
+            w.loc[mode, "x_theta2"] = float(f"{res.loc[int(mode), 'x_theta1_2']:.2g}")
     return w.to_numpy().T
 
 
 def table_2_orthogonality(system: LinkedBalloonSystem) -> pd.DataFrame:
-    """Mass-metric cosines between Table 2's oscillating modes, printed and corrected.
+    """Mass-metric cosines between Table 2's oscillating modes, as printed and with tbal's two digits.
 
     Parameters
     ----------
     system : LinkedBalloonSystem
-        Supplies the pendulation mass matrix (R4's LACATE system).
+        Supplies the pendulation mass matrix and the computed shapes (R4's LACATE system).
 
     Returns
     -------
     pandas.DataFrame
         Index ``modes`` (pairs 2-3, 2-4, 3-4); columns ``as printed (0.35, 5.2)`` and
-        ``corrected (0.32, 5.4)``, rounded to 4 decimals.
+        ``with tbal's x_θ2 of modes 3, 4 (0.32, 5.4)``, rounded to 4 decimals.
     """
     M = system.matrices(1).M
     out = {}
-    for label, printed in (("as printed (0.35, 5.2)", True), ("corrected (0.32, 5.4)", False)):
-        C = mass_metric_cosines(table_2_shapes(printed), M)
+    for label, printed in (("as printed (0.35, 5.2)", True),
+                           ("with tbal's x_θ2 of modes 3, 4 (0.32, 5.4)", False)):
+        C = mass_metric_cosines(table_2_shapes(printed, system), M)
         out[label] = {f"{a}-{b}": C[a - 1, b - 1] for a, b in [(2, 3), (2, 4), (3, 4)]}
     return pd.DataFrame(out).rename_axis("modes").round(4)
 

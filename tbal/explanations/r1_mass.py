@@ -10,7 +10,12 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
+from ..calibrations import Calibration, declare
+
 __all__ = [
+    "longitudinal_allowance",
+    "mass_reason",
+    "longitudinal_reason",
     "table_vii",
     "VEE_LONGITUDINAL",
     "INERTIA_PHYSICAL",
@@ -19,6 +24,75 @@ __all__ = [
     "R3_TABLE_II_DEFAULT",
     "r3_table_ii",
 ]
+
+def longitudinal_allowance(allowance: float) -> Calibration:
+    """Declare the boundary-layer allowance of R1 Table VII's longitudinal additional masses.
+
+    Parameters
+    ----------
+    allowance : float
+        The allowance used (``tbal.diagnostics.r1_mass_cases.TABLE_VII_ALLOWANCE``), fraction.
+
+    Returns
+    -------
+    Calibration
+        The declared calibration ``R1 Table VII longitudinal allowance``.
+    """
+    return declare(Calibration(
+        name="R1 Table VII longitudinal allowance",
+        report="R1",
+        value=f"{100 * allowance:+.0f} % on Lamb's k1 (R1's text states +50 %)",
+        inferred_from=("Table VII's longitudinal additional masses: their ratio to k1 x displaced "
+                       "air is 0.98-1.02 in every BJ and No. 1649 row, so the +50 % of the text "
+                       "is not in the table"),
+        reproduces="the twelve Table VII longitudinal additional masses (BJ, Vee, No. 1649)",
+        held_out=("none: the choice (with or without the stated +50 %) was made on all twelve "
+                  "rows, which are the only printed longitudinal masses of R1"),
+        module="tbal.diagnostics.r1_mass_cases.TABLE_VII_ALLOWANCE",
+    ))
+
+
+def mass_reason(published_mass: float, structure_mass: float, contents_model: float) -> str:
+    """Why a Table VII total mass differs: the gas and fin-air contents.
+
+    Parameters
+    ----------
+    published_mass : float
+        R1's total mass, slug.
+    structure_mass : float
+        The structure mass W/g from Table VII's own weight column, slug.
+    contents_model : float
+        The model's gas plus fin-air mass, slug.
+
+    Returns
+    -------
+    str
+    """
+    r1 = published_mass - structure_mass
+    return (f"the structure is Table VII's own weight ({structure_mass:.2f} slug); R1's mass leaves "
+            f"{r1:.2f} slug of gas and fin air, the model's helium and fin air (1962 "
+            f"atmosphere) give {contents_model:.2f} ({100 * (contents_model / r1 - 1):+.2f} %): R1 "
+            f"does not print its gas and fin-air masses")
+
+
+def longitudinal_reason(ratio: float, fineness: float) -> str:
+    """Why a BJ or No. 1649 longitudinal additional mass differs.
+
+    Parameters
+    ----------
+    ratio : float
+        R1's value over the model's (Lamb k1 x displaced air, no allowance).
+    fineness : float
+        The equivalent spheroid's fineness ratio used for k1.
+
+    Returns
+    -------
+    str
+    """
+    return (f"R1's value is {ratio:.3f} times Lamb's k1 x displaced air at the equal-volume, "
+            f"equal-length spheroid's fineness {fineness:.2f}: R1 does not print the fineness "
+            f"(or hull) it took k1 for")
+
 
 #: Vee longitudinal additional mass: ``theta`` (deg), ``vee35`` (slug).
 VEE_LONGITUDINAL: str = (

@@ -16,6 +16,12 @@ __all__ = [
     "LATERAL_CENTROID",
     "LATERAL_INERTIA",
     "FIG_15_SLOPE",
+    "VOLUME_SCATTER",
+    "MEASURED_CENTROID",
+    "ANALYTICAL_CENTROID",
+    "AXIAL_APPARENT_MASS",
+    "TOTALS_RELATION",
+    "TOTALS",
 ]
 
 #: Table II buoyancy: fields ``measured_n``, ``matching_k``, ``scatter_pct``.
@@ -44,3 +50,32 @@ LATERAL_INERTIA = (
     "{fin_station:.2f} m), so the gap is in the hull term, not the fin geometry: R2's sectioned "
     "hull must contribute much less (sensitivity table in the chapter)")
 FIG_15_SLOPE = "the printed 0.82 is the polynomial's slope at α₀ = 0.023 rad; at α_t = 0 it is 1 % less"
+
+#: the stated limit of Table II's volume rows: field ``scatter_pct``.
+VOLUME_SCATTER = ("asserted to R2's stated scatter of the measured volume (up to {scatter_pct:.1f} %), "
+                  "which also sets m_g = ρ_He V_b")
+MEASURED_CENTROID = ("the frustums of Table I put the volume's centroid 0.04 m aft of R2's measured 2.58 m; "
+                     "R2 measured b by weighing, which Table I's rounded radii do not resolve to 0.005 m")
+ANALYTICAL_CENTROID = ("R2's analytical gas centroid (2.65 m) lies 0.07 m from its measured 2.58 m; "
+                       "Table I's frustums give 2.62 m, between the two")
+AXIAL_APPARENT_MASS = ("R2 does not print the air density of eq. 8; standard sea-level air "
+                       "(1.225 kg/m³) gives 5.12 kg, 0.2 % above the printed 5.11")
+TOTALS_RELATION = ("eqs 21-23 (m_x,t = m_s + m_x,a + m_g, m_y,t = m_s + m_g + m_y,a, eq. 23 for l_x, "
+                   "eqs 21-22 for I_xx, I_yy) applied to the column's printed components")
+#: why a total differs from its column's components, by (column, row).
+TOTALS = {
+    ("analytical", "l_x"): "eq. 23 with the rounded analytical components gives 3.704",
+    ("analytical", "I_xx"): "I_xx,s + I_xx,g + I_xx,a = 6.64 + 1.83 + 2.78 = 11.25; R2 prints 11.2",
+    ("analytical", "I_yy"): "eq. 22 with the rounded analytical components",
+    ("analytical", "m_x_t"): "m_s + m_g + m_x,a = 16.47 (the printed 14.3 is corrected to 16.5 in the errata)",
+    ("analytical", "m_y_t"): "m_s + m_g + m_y,a = 8.28 + 3.08 + 23.9 = 35.26; R2 prints 35.3",
+    ("experimental", "l_x"): "eq. 23 with the rounded experimental components gives 3.246",
+    ("experimental", "I_yy"): "eq. 22 with the rounded experimental components gives 105.8",
+    ("experimental", "m_x_t"): "8.58 + 3.22 + 5.11 = 16.91; R2 prints 16.9",
+    ("best_estimate", "l_x"): (
+        "R2 took the analytical l_x (3.70) as its best estimate, as its text says, although eq. 23 "
+        "with the best-estimate m_s, a, m_g, b, m_y,a and c gives 3.750: the best-estimate column is "
+        "not self-consistent in l_x"),
+    ("best_estimate", "I_yy"): "eq. 22 with the best-estimate components (and eq. 23's l_x = 3.750) gives 154.2",
+    ("best_estimate", "m_x_t"): "8.58 + 3.22 + 5.11 = 16.91; R2 prints 16.9",
+}

@@ -88,11 +88,18 @@ def solve_modes(mats: PlaneMatrices, unstable_hint: str = "") -> ModalResult:
     Raises
     ------
     ValueError
-        If the plane is statically unstable (a negative stiffness eigenvalue).
+        If the plane is statically unstable (a negative stiffness eigenvalue),
+        or its mass matrix is not positive definite (scipy's message is kept).
     """
     a, b = split_massless(mats)
     Kc, T = condense_massless(mats, a, b)
-    lam, vec = scipy.linalg.eigh(Kc, mats.M[np.ix_(a, a)])
+    try:
+        lam, vec = scipy.linalg.eigh(Kc, mats.M[np.ix_(a, a)])
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise ValueError(
+            f"plane {mats.plane}: no modal analysis for these inputs: the mass matrix is not "
+            f"positive definite or the matrices are not finite (check the masses m0-m3, the "
+            f"inertias and the lengths r1-r3; scipy: {exc})") from None
     tol = 1e-9 * max(np.max(np.abs(lam)), 1e-300)
     if np.any(lam < -tol):
         raise ValueError(

@@ -19,6 +19,8 @@ __all__ = [
     "r1_wind",
     "table_xiv_tether",
     "table_xiv_systems",
+    "TABLE_IX_JACKET_IN",
+    "table_ix_held_out",
     "table_xiii_solution",
     "table_xiv_solutions",
     "table_xiv_comparison",
@@ -26,19 +28,11 @@ __all__ = [
     "cd_study",
 ]
 
-# Table IX column -> (tolerance, explanation where the printed value scatters)
-_IX = {
-    "bs_per_yarn_lb": (0.005, ""),
-    "yarns": (0.005, ""),
-    "bundle_diameter_in": (0.02, ""),
-    "diameter_in": (0.02, ""),
-    "yarn_lb_per_kft": (0.03, ""),
-    "jacket_lb_per_kft": (0.06, why.IX_JACKET_SCATTER),
-    "total_lb_per_kft": (0.03, ""),
-}
+#: R1 Table IX: the polyethylene jacket wall of every rope, in.
+TABLE_IX_JACKET_IN: float = 0.040
 
-_XIV_TOL = {"x_ft": 0.03, "tension_lb": 0.02, "length_ft": 0.02, "phi_deg": 0.01,
-            "tether_weight_lb": 0.01}
+_XIV_UNITS = {"x_ft": "ft", "phi_deg": "deg", "tension_lb": "lb", "length_ft": "ft",
+              "tether_weight_lb": "lb"}
 
 
 def r1_wind():
@@ -47,9 +41,67 @@ def r1_wind():
     Returns
     -------
     tbal.wind.TabulatedWind
-        :func:`tbal.cable.tabulated_operational_wind` with 1,000-ft spacing.
+        :func:`tbal.cable.tabulated_operational_wind` with 1,000-ft spacing (the
+        calibration ``R1 cable-program wind``).
     """
-    return cable.tabulated_operational_wind(spacing_ft=1000.0)
+    return cable.tabulated_operational_wind(spacing_ft=why.CABLE_PROGRAM_WIND_SPACING_FT)
+
+
+def table_ix_held_out(ix: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Every Table IX row predicted from the strength-per-yarn line fitted without it.
+
+    For each breaking strength the line ``BS/N = a + b BS`` is fitted (least squares)
+    to the B.S./N column of the *other* rows; the row's N, d, D and weights then follow
+    from R1's relations (:func:`tbal.tethers.nolaro_bundle_diameter_in`,
+    :func:`tbal.tethers.nolaro_weight_lb_per_kft`, a 0.040 in jacket).
+
+    Parameters
+    ----------
+    ix : pandas.DataFrame, optional
+        R1 Table IX in wide form (index: breaking strength as text, lb; default the
+        published table).  Only its ``bs_per_yarn_lb`` column is read.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index as ``ix``; the Table IX columns (lb, in, lb per 1,000 ft).
+    """
+    ix = published.wide("R1", "IX") if ix is None else ix
+    bs = np.array([float(k) for k in ix.index])
+    bsn = ix["bs_per_yarn_lb"].to_numpy(dtype=float)
+    if bs.size < 3:
+        raise ValueError(f"ix must hold at least 3 rows, got {bs.size}")
+    rows = {}
+    for i, key in enumerate(ix.index):
+        keep = np.arange(bs.size) != i
+        slope, icpt = np.polyfit(bs[keep], bsn[keep], 1)
+        per_yarn = icpt + slope * bs[i]
+        n = bs[i] / per_yarn
+        d = float(tethers.nolaro_bundle_diameter_in(n))
+        yarn = tethers.NOLARO_YARN_WEIGHT_LB_PER_KFT * n
+        total = float(tethers.nolaro_weight_lb_per_kft(n, TABLE_IX_JACKET_IN))
+        rows[key] = {"bs_per_yarn_lb": per_yarn, "yarns": n, "bundle_diameter_in": d,
+                     "diameter_in": d + 2.0 * TABLE_IX_JACKET_IN, "yarn_lb_per_kft": yarn,
+                     "jacket_lb_per_kft": total - yarn, "total_lb_per_kft": total}
+    return pd.DataFrame.from_dict(rows, orient="index")
+
+
+def _ix_own(column: str, p: pd.Series, bs: float) -> float:
+    """R1's own relation for a Table IX cell, from the row's other printed columns."""
+    if column == "bs_per_yarn_lb":
+        return bs / p["yarns"]
+    if column == "yarns":
+        return bs / p["bs_per_yarn_lb"]
+    if column == "bundle_diameter_in":
+        return float(tethers.nolaro_bundle_diameter_in(p["yarns"]))
+    if column == "diameter_in":
+        return p["bundle_diameter_in"] + 2.0 * TABLE_IX_JACKET_IN
+    if column == "yarn_lb_per_kft":
+        return tethers.NOLARO_YARN_WEIGHT_LB_PER_KFT * p["yarns"]
+    if column == "jacket_lb_per_kft":
+        return (tethers.JACKET_WEIGHT_CONSTANT * 0.92
+                * (p["diameter_in"] ** 2 - p["bundle_diameter_in"] ** 2))
+    return p["yarn_lb_per_kft"] + p["jacket_lb_per_kft"]
 
 
 @lru_cache(maxsize=4)
@@ -228,54 +280,95 @@ def cd_study(cd_high: float = 1.5) -> pd.DataFrame:
 
 
 # --------------------------------------------------------------------------- registered
+def _tol(table: str, row: str, column: str) -> float:
+    return published.precision("R1", table, row, column)
+
+
 @register("R1", "VIII")
 def table_viii() -> list[Comparison]:
     """R1 Table VIII: yarn-bundle diameter 0.071 √N and weight 1.68 N + K (D² − d²) G."""
     rows = []
     for key, r in published.wide("R1", "VIII").iterrows():
         d = tethers.nolaro_bundle_diameter_in(r["strands"])
-        rows.append(Comparison("R1", "VIII", f"{key} polyester diameter", r["polyester_diameter_in"],
-                               d, "in", 0.005))
+        tol = _tol("VIII", key, "polyester_diameter_in")
+        rows.append(Comparison(
+            "R1", "VIII", f"{key} polyester diameter", r["polyester_diameter_in"], d, "in", tol,
+            "" if abs(d / r["polyester_diameter_in"] - 1.0) <= tol else
+            why.VIII_DIAMETER_DIGIT,
+            basis="arithmetic", calibration=why.VIII_DIAMETER_RELATION + (
+                "; N = 240 was itself read from this diameter (errata), so the row agrees by "
+                "construction" if key == "1-1/4-240" else "")))
         w = tethers.nolaro_weight_lb_per_kft(r["strands"], r["jacket_thickness_in"])
-        err = abs(w / r["weight_lb_per_kft"] - 1.0)
-        why_w = why.VIII_COMMERCIAL_LINE if err > 0.02 else ""
-        rows.append(Comparison("R1", "VIII", f"{key} weight", r["weight_lb_per_kft"], w,
-                               "lb/1000 ft", 0.10, why_w))
+        tol = _tol("VIII", key, "weight_lb_per_kft")
+        rows.append(Comparison(
+            "R1", "VIII", f"{key} weight", r["weight_lb_per_kft"], w, "lb/1000 ft", tol,
+            "" if abs(w / r["weight_lb_per_kft"] - 1.0) <= tol else why.VIII_COMMERCIAL_LINE,
+            basis="held-out", calibration=why.JACKET_CONSTANT.name))
     return rows
 
 
 @register("R1", "IX")
 def table_ix() -> list[Comparison]:
-    """R1 Table IX: NOLARO with a 0.040-in polyethylene jacket, 2,000-100,000 lb."""
+    """R1 Table IX: NOLARO with a 0.040-in polyethylene jacket, each row held out of the line."""
+    held = table_ix_held_out()
+    wide = published.wide("R1", "IX")
     rows = []
     for r in published.table("R1", "IX").itertuples():
-        got = float(tethers.nolaro_construction(float(r.row))[r.column].iloc[0])
-        tol, expl = _IX[r.column]
-        rel = abs(got / r.value - 1.0)
-        if r.row == "5000" and r.column != "yarns" and rel > 0.005:
-            expl = why.IX_5000_SLIP
-        elif rel <= 0.02:
-            expl = ""
+        got = float(held.loc[r.row, r.column])
+        tol = _tol("IX", r.row, r.column)
+        expl = ""
+        if abs(got / r.value - 1.0) > tol:
+            own = _ix_own(r.column, wide.loc[r.row], float(r.row))
+            expl = why.ix_reason(r.column, float(r.value), own, got, float(r.row), tol)
         rows.append(Comparison("R1", "IX", f"{r.row} lb {r.column}", r.value, got, r.unit, tol,
-                               expl))
+                               expl, basis="held-out", calibration=why.BSN_LINE.name))
     return rows
+
+
+def _xiii_wind_pct() -> float:
+    p = table_xiii_solution().profile.set_index("length_ft")
+    t = published.table("R1", "XIII")
+    w = t[t["column"] == "wind_fps"]
+    return float(100.0 * max(abs(p.loc[float(r.row), "wind_fps"] / r.value - 1.0)
+                             for r in w.itertuples()))
 
 
 @register("R1", "XIII")
 def table_xiii() -> list[Comparison]:
     """R1 Table XIII: every legible printout cell of the BJ 46,000 ft³ cable."""
     p = table_xiii_solution().profile.set_index("length_ft")
+    reason = why.XIII_REASON.format(wind_pct=_xiii_wind_pct())
+    wind_reason = why.XIII_WIND_REASON.format(wind_pct=_xiii_wind_pct())
     rows = []
     for r in published.table("R1", "XIII").itertuples():
         if r.row in ("inputs",):
             continue
+        tol = _tol("XIII", r.row, r.column)
         if r.row == "5800":
             inp = published.wide("R1", "XIII").loc["inputs"]
             got = 5800.0 * inp["weight_lb_per_ft"]
-            rows.append(Comparison("R1", "XIII", "5800 ft cable weight", r.value, got, "lb", 1e-4))
+            # stated limit: the printed weight per foot carries half a unit of its last digit
+            tol = _tol("XIII", "inputs", "weight_lb_per_ft")
+            rows.append(Comparison("R1", "XIII", "5800 ft cable weight", r.value, got, "lb", tol,
+                                   basis="arithmetic", calibration=why.XIII_WEIGHT_RELATION))
             continue
+        if (r.row, r.column) == ("0", "tension_lb"):
+            continue  # the balloon-end tension: scored once, as Table XII's operational tension
+        if (r.row, r.column) == ("0", "wind_fps"):
+            continue  # the operational wind at 5,000 ft: scored once, in R1's wind table
         got = float(p.loc[float(r.row), r.column])
-        rows.append(Comparison("R1", "XIII", f"{r.row} ft {r.column}", r.value, got, r.unit, 0.01))
+        err = abs(got - r.value) / abs(r.value) if r.value else abs(got - r.value)
+        # the wind reading was chosen on the velocity column alone (the declared training
+        # subset): the position, angle and tension cells are held out of it
+        basis = "calibrated" if r.column == "wind_fps" else "held-out"
+        cal = why.CABLE_PROGRAM_WIND.name
+        if r.column == "theta_deg":
+            basis, cal = "arithmetic", why.XIII_PLANE
+        elif r.row == "0" and r.column != "wind_fps":
+            basis, cal = "arithmetic", why.XIII_TOP[r.column]
+        expl = (wind_reason if r.column == "wind_fps" else reason) if err > tol else ""
+        rows.append(Comparison("R1", "XIII", f"{r.row} ft {r.column}", r.value, got, r.unit, tol,
+                               expl, basis=basis, calibration=cal))
     return rows
 
 
@@ -285,30 +378,42 @@ def table_xiv() -> list[Comparison]:
     rows = []
     comp = table_xiv_comparison()
     xiv = published.wide("R1", "XIV")
+    profile = why.XIV_PROFILE.format(wind_pct=_xiii_wind_pct())
+    sy = table_xiv_systems()
     for r in comp.itertuples():
         alt = "SL" if r.altitude_ft == 0 else f"{r.altitude_ft:.0f}"
-        for col, tol in _XIV_TOL.items():
+        for col, unit in _XIV_UNITS.items():
             pub = getattr(r, f"{col}_published")
             if np.isnan(pub) or pub == 0.0:
                 continue
+            top = r.altitude_ft == float(sy.loc[r.system, "altitude_ft"])
+            if top and col == "tension_lb":
+                continue  # the balloon-end tension: scored once, as Table XII's operational tension
             got = getattr(r, f"{col}_computed")
+            tol = _tol("XIV", f"{r.system}@{alt}", col)
             expl = ""
-            if abs(got / pub - 1.0) > 0.02:
-                expl = why.XIV_DOWNWIND
-            if r.system == "bj_60k_nolaro" and col == "tension_lb":
-                expl = why.XIV_BJ60_TENSION
-            rows.append(Comparison("R1", "XIV", f"{r.system} {alt} {col}", pub, got,
-                                   {"x_ft": "ft", "phi_deg": "deg", "tension_lb": "lb",
-                                    "length_ft": "ft", "tether_weight_lb": "lb"}[col], tol, expl))
+            if abs(got / pub - 1.0) > tol:
+                expl = profile
+                if col == "x_ft" and abs(got / pub - 1.0) > 0.01:
+                    expl = why.XIV_DOWNWIND
+                if r.system == "bj_60k_nolaro" and col == "tension_lb":
+                    expl = why.XIV_BJ60_TENSION
+            basis, cal = "held-out", why.CABLE_PROGRAM_WIND.name
+            if top:
+                basis, cal = "arithmetic", why.XIV_TOP_ANGLE
+            rows.append(Comparison("R1", "XIV", f"{r.system} {alt} {col}", pub, got, unit, tol, expl,
+                                   basis=basis, calibration=cal))
     for s in xiv.index:
         if "@" in s or xiv.loc[s, "tether_nolaro"] != 1:
             continue
         t = tethers.nolaro(float(xiv.loc[s, "breaking_strength_lb"]))
-        for col, got, unit in (("diameter_ft", t.diameter_ft, "ft"),
-                               ("weight_lb_per_ft", t.weight_lb_per_ft, "lb/ft")):
+        # the diameter is scored once, as Table XII's tether O.D.; the weight is printed here only
+        for col, got, unit in (("weight_lb_per_ft", t.weight_lb_per_ft, "lb/ft"),):
             pub = float(xiv.loc[s, col])
-            expl = why.XIV_NOLARO_CURVES if abs(got / pub - 1) > 0.02 else ""
-            rows.append(Comparison("R1", "XIV", f"{s} NOLARO {col}", pub, got, unit, 0.035, expl))
+            tol = _tol("XIV", s, col)
+            expl = why.XIV_NOLARO_CURVES if abs(got / pub - 1) > tol else ""
+            rows.append(Comparison("R1", "XIV", f"{s} NOLARO {col}", pub, got, unit, tol, expl,
+                                   basis="held-out", calibration=why.BSN_LINE.name))
     return rows
 
 
@@ -321,22 +426,25 @@ def cable_text() -> list[Comparison]:
     rows = [
         Comparison("R1", "cable_text", "position error at L/2, ds/L = 1/200 (catenary)",
                    text.loc["app_i_error", "position_error_half_length_pct"],
-                   float(cat["position_error_pct"]), "%", 1.0, why.TEXT_POSITION_ERROR),
+                   float(cat["position_error_pct"]), "%",
+                   _tol("cable_text", "app_i_error", "position_error_half_length_pct"),
+                   why.TEXT_POSITION_ERROR),
         Comparison("R1", "cable_text", "tension error at L/2, ds/L = 1/200 (catenary)",
                    text.loc["app_i_error", "tension_error_half_length_pct"],
-                   float(cat["tension_error_pct"]), "%", 1.0, why.TEXT_TENSION_ERROR),
+                   float(cat["tension_error_pct"]), "%",
+                   _tol("cable_text", "app_i_error", "tension_error_half_length_pct"),
+                   why.TEXT_TENSION_ERROR),
     ]
     cd = cd_study(float(text.loc["cd_study", "cd_alternative"]))
-    mid_len = 0.5 * (text.loc["cd_study", "tether_out_increase_min_pct"]
-                     + text.loc["cd_study", "tether_out_increase_max_pct"])
-    mid_x = 0.5 * (text.loc["cd_study", "downwind_increase_min_pct"]
-                   + text.loc["cd_study", "downwind_increase_max_pct"])
+    lo_l, hi_l = (text.loc["cd_study", f"tether_out_increase_{e}_pct"] for e in ("min", "max"))
+    lo_x, hi_x = (text.loc["cd_study", f"downwind_increase_{e}_pct"] for e in ("min", "max"))
+    # the agreement asserted is the report's own stated range (its half-width about the middle)
     rows += [
         Comparison("R1", "cable_text", "C_D 1.5 vs 1.1: more tether out (mean of six systems)",
-                   mid_len, float(cd["length_increase_pct"].mean()), "%", 3.0,
-                   why.TEXT_CD_LENGTH),
+                   0.5 * (lo_l + hi_l), float(cd["length_increase_pct"].mean()), "%",
+                   (hi_l - lo_l) / (hi_l + lo_l), why.TEXT_CD_LENGTH),
         Comparison("R1", "cable_text", "C_D 1.5 vs 1.1: more downwind displacement (mean)",
-                   mid_x, float(cd["downwind_increase_pct"].mean()), "%", 3.0,
-                   why.TEXT_CD_DOWNWIND),
+                   0.5 * (lo_x + hi_x), float(cd["downwind_increase_pct"].mean()), "%",
+                   (hi_x - lo_x) / (hi_x + lo_x), why.TEXT_CD_DOWNWIND),
     ]
     return rows

@@ -37,7 +37,8 @@ def r3_static_derivatives() -> list[Comparison]:
     for col, c in pairs.items():
         p = published.value("R3", "V", "static", col)
         # Table V prints the slopes to 3 figures
-        rows.append(Comparison("R3", "V", f"static {col}", p, c, "1/rad", 0.005))
+        rows.append(Comparison("R3", "V", f"static {col}", p, c, "1/rad", 0.005, basis="arithmetic",
+                               calibration="slope of R3's own sideslip coefficient table (ψ = −β, v/V = β)"))
     return rows
 
 
@@ -51,5 +52,9 @@ def r3_trim_coefficients() -> list[Comparison]:
     rows = []
     for col, (c, unit) in pairs.items():
         p = published.value("R3", "IX", "input", col)
-        rows.append(Comparison("R3", "IV", f"Table IV at the run-3 trim: printout input {col}", p, c, unit, 0.01))
+        rows.append(Comparison("R3", "IV", f"Table IV at the run-3 trim: printout input {col}", p, c, unit, 0.01,
+                               # CDTDB = k C_L C_Lq uses tbal's induced-drag relation: a model, not arithmetic
+                               basis="independent" if col == "CDTDB" else "arithmetic",
+                               calibration="" if col == "CDTDB" else
+                               "interpolation in R3's own Table IV at the run-3 trim angle"))
     return rows

@@ -39,15 +39,11 @@ from ..diagnostics.r1_mass import (  # noqa: F401  (re-exported: importable from
 from ..explanations import r1_mass as text
 from ..comparison import Comparison, register
 
-__all__ = ["table_vii_mass", "inertia_table", "r3_table_ii", "table_vii_explanation", "r3_explanations"]
+__all__ = ["ALLOWANCE_CALIBRATION", "table_vii_mass", "inertia_table", "r3_table_ii", "table_vii_explanation", "r3_explanations"]
 
-# column -> tolerance (the reasons, quantified per row, come from table_vii_explanation)
-_VII_TOL = {
-    "mass": 0.01, "mc_x": 0.03, "added_long": 0.03, "added_vert": 0.10, "added_lat": 0.12,
-    "ca_pitch_x": 0.08, "ca_yaw_x": 0.10, "dc_pitch_x": 0.07, "dc_yaw_x": 0.09,
-    "mc_z": 0.40, "ca_yaw_z": 0.60, "dc_pitch_z": 0.55, "dc_yaw_z": 0.55,
-}
 _VII_SKIP = {"altitude", "volume", "weight", "cg_x", "cg_z", "length", "ca_pitch_z"}
+#: the calibration of the longitudinal additional masses (TABLE_VII_ALLOWANCE).
+ALLOWANCE_CALIBRATION = text.longitudinal_allowance(TABLE_VII_ALLOWANCE)
 
 
 def table_vii_explanation(row: str, column: str) -> str:
@@ -90,14 +86,26 @@ def table_vii_mass() -> list[Comparison]:
     for r in published.table("R1", "VII").itertuples():
         if r.column in _VII_SKIP:
             continue
-        tol = _VII_TOL[r.column]
-        c = float(comp.loc[r.row, r.column])
+        tol = published.precision("R1", "VII", r.row, r.column)
+        cr = comp.loc[r.row]
+        c = float(cr[r.column])
         err = abs(c - r.value) / abs(r.value)
-        why = table_vii_explanation(r.row, r.column) if err > 0.02 else ""
-        if r.column == "added_long" and r.row.startswith("Vee"):
-            tol = 0.6
-            why = text.VEE_LONGITUDINAL.format(theta=theta[r.row], vee35=vee35)
-        rows.append(Comparison("R1", "VII", f"{r.row} {r.column}", r.value, c, r.unit, tol, why))
+        basis, cal = "independent", ""
+        why = ""
+        if r.column == "added_long":
+            basis, cal = "calibrated", ALLOWANCE_CALIBRATION.name
+        if err > tol:
+            if r.column == "added_long" and r.row.startswith("Vee"):
+                why = text.VEE_LONGITUDINAL.format(theta=theta[r.row], vee35=vee35)
+            elif r.column == "added_long":
+                why = text.longitudinal_reason(r.value / c, float(cr["fineness_ratio_equivalent"]))
+            elif r.column == "mass":
+                why = text.mass_reason(r.value, float(cr["structure_mass"]),
+                                       float(cr["gas_mass"] + cr["tail_air_mass"]))
+            else:
+                why = table_vii_explanation(r.row, r.column)
+        rows.append(Comparison("R1", "VII", f"{r.row} {r.column}", r.value, c, r.unit, tol, why,
+                               basis=basis, calibration=cal))
     return rows
 
 
@@ -118,20 +126,20 @@ def inertia_table() -> list[Comparison]:
                 axis, r.value, table_vii_tail_diagnostic().loc[r.row],
                 pitch_yaw=inertia_pitch_yaw_check().loc[r.row] if axis in ("pitch", "yaw") else None,
                 roll=inertia_roll_check().loc[r.row] if axis == "roll" else None)
-        rows.append(Comparison("R1", "inertia", f"{r.row} {r.column}", r.value, c, r.unit, 0.35,
-                               why if err > 0.02 else ""))
+        tol = published.precision("R1", "inertia", r.row, r.column)
+        rows.append(Comparison("R1", "inertia", f"{r.row} {r.column}", r.value, c, r.unit, tol,
+                               why if err > tol else ""))
     return rows
 
 
-def _r3_tolerance_and_reason(attr: str, why_q: dict[str, str]) -> tuple[float, str]:
+def _r3_reason(attr: str, why_q: dict[str, str]) -> str:
     if attr.endswith("_z") or "inertia" in attr or "product" in attr:
-        # small vertical offsets (1.7-6.6 ft): relative errors are large by construction
-        return (3.0 if attr.endswith("_z") else 1.0), why_q["inertia"]
+        return why_q["inertia"]
     if attr in ("mass", "apparent_vert", "apparent_lat"):
-        return 0.20, why_q["mass"]
+        return why_q["mass"]
     if attr == "added_long":
-        return 0.25, why_q["added_long"]
-    return 0.10, text.R3_TABLE_II_FIXED.get(attr, text.R3_TABLE_II_DEFAULT)
+        return why_q["added_long"]
+    return text.R3_TABLE_II_FIXED.get(attr, text.R3_TABLE_II_DEFAULT)
 
 
 @register("R3", "II")
@@ -141,7 +149,8 @@ def r3_table_ii() -> list[Comparison]:
     why_q = r3_explanations()
     table: pd.DataFrame = r3_table_ii_rows()
     for r in table.itertuples():
-        tol, why = _r3_tolerance_and_reason(R3_TABLE_II_FIELDS[(r.row, r.column)][0], why_q)
+        why = _r3_reason(R3_TABLE_II_FIELDS[(r.row, r.column)][0], why_q)
+        tol = published.precision("R3", "II", r.row, r.column)
         rows.append(Comparison("R3", "II", f"{r.row} {r.column}", r.published, r.computed, r.unit, tol,
-                               why if r.rel_error > 0.02 else ""))
+                               why if r.rel_error > tol else ""))
     return rows

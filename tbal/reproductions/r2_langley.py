@@ -29,16 +29,24 @@ def table_ii() -> list[Comparison]:
         "volume": "V_b", "gas_mass": "m_g", "center_of_buoyancy": "b", "buoyancy": "B",
         "reference_length": "c_bar"}[row])
     t_match = aerostatics.matching_temperature(gas.volume_m3, v("buoyancy"))
-    scatter = 100 * published.value("R2", "text", "aerostatic", "scatter_B")
+    scatter_b = published.value("R2", "text", "aerostatic", "scatter_B")
+    scatter_v = published.value("R2", "text", "aerostatic", "scatter_V_b")
+    prec = lambda row, col: published.precision("R2", "II", row, col)  # noqa: E731
+    vol_limit = why.VOLUME_SCATTER.format(scatter_pct=100 * scatter_v)
     return [
-        Comparison("R2", "II", "V_b from Table I (35 frustums)", v("volume"), gas.volume_m3, "m³", 0.01),
-        Comparison("R2", "II", "m_g = ρ_He V_b (Table I volume)", v("gas_mass"), gas.mass_kg, "kg", 0.01),
+        Comparison("R2", "II", "V_b from Table I (35 frustums)", v("volume"), gas.volume_m3, "m³", scatter_v,
+                   vol_limit),
+        Comparison("R2", "II", "m_g = ρ_He V_b (Table I volume)", v("gas_mass"), gas.mass_kg, "kg", scatter_v,
+                   vol_limit, also_published="Table III prints 3.22 as the experimental and best-estimate m_g"),
         Comparison("R2", "II", "b: centroid of the Table I volume", v("center_of_buoyancy"), gas.centroid_m, "m",
-                   0.02),
-        Comparison("R2", "II", "B = (ρ_air − ρ_He) g V_b at 288.15 K", v("buoyancy"), buoy, "N", 0.05,
+                   prec("center_of_buoyancy", "b"), why.MEASURED_CENTROID,
+                   also_published="Table III prints 2.58 as the experimental and best-estimate b"),
+        Comparison("R2", "II", "B = (ρ_air − ρ_He) g V_b at 288.15 K", v("buoyancy"), buoy, "N", scatter_b,
                    why.BUOYANCY_TEMPERATURE.format(measured_n=v("buoyancy"), matching_k=t_match,
-                                                   scatter_pct=scatter)),
-        Comparison("R2", "II", "c̄: last station of Table I", v("reference_length"), float(x[-1]), "m", 0.005),
+                                                   scatter_pct=100 * scatter_b)),
+        Comparison("R2", "II", "c̄: last station of Table I", v("reference_length"), float(x[-1]), "m",
+                   prec("reference_length", "c_bar"), basis="arithmetic",
+                   calibration="read from Table I: its last station is the hull length"),
     ]
 
 
@@ -53,30 +61,37 @@ def table_iii() -> list[Comparison]:
     def p(row, col="analytical"):
         return published.value("R2", "III", row, col)
 
+    def prec(row, col="analytical"):
+        return published.precision("R2", "III", row, col)
+
     rows = [
-        Comparison("R2", "III", "analytical b (gas centroid)", p("b"), gas.centroid_m, "m", 0.03),
-        Comparison("R2", "III", "analytical m_g", p("m_g"), gas.mass_kg, "kg", 0.05, why.ANALYTICAL_GAS_MASS),
-        Comparison("R2", "III", "analytical I_xx,g", p("I_xx_g"), gas.i_xx_kg_m2, "kg m²", 0.05,
+        Comparison("R2", "III", "analytical b (gas centroid)", p("b"), gas.centroid_m, "m", prec("b"),
+                   why.ANALYTICAL_CENTROID),
+        Comparison("R2", "III", "analytical m_g", p("m_g"), gas.mass_kg, "kg", prec("m_g"), why.ANALYTICAL_GAS_MASS),
+        Comparison("R2", "III", "analytical I_xx,g", p("I_xx_g"), gas.i_xx_kg_m2, "kg m²", prec("I_xx_g"),
                    why.ANALYTICAL_ROLL_INERTIA),
-        Comparison("R2", "III", "analytical I_yy,g", p("I_yy_g"), gas.i_yy_kg_m2, "kg m²", 0.03,
-                   why.ANALYTICAL_PITCH_INERTIA),
+        Comparison("R2", "III", "analytical I_yy,g", p("I_yy_g"), gas.i_yy_kg_m2, "kg m²", prec("I_yy_g"),
+                   why.ANALYTICAL_PITCH_INERTIA, also_published="the best-estimate column repeats 7.90"),
     ]
     rho = langley.gas_density(molar_mass_kg_kmol=M_AIR)
     k1 = published.value("R2", "text", "apparent_mass", "k1")
     vb = published.value("R2", "II", "volume", "V_b")
     rows.append(Comparison("R2", "III", "m_x,a = k1 ρ V_b (eq. 8)", p("m_x_a"),
-                           langley.axial_apparent_mass(vb, rho, k1), "kg", 0.01))
-    rows += _lateral_apparent_mass(p)
+                           langley.axial_apparent_mass(vb, rho, k1), "kg", prec("m_x_a"), why.AXIAL_APPARENT_MASS,
+                           also_published="the experimental and best-estimate columns print the same 5.11"))
+    rows += _lateral_apparent_mass(p, prec)
     units = published.table("R2", "III").set_index("row")["unit"]
     for col in _COLUMNS:
         tot = langley.combine(r2.mass_components(col)).to_frame()["value"]
-        for row, tol in (("l_x", 0.01), ("m_x_t", 0.01), ("m_y_t", 0.01), ("I_xx", 0.01), ("I_yy", 0.01)):
+        for row in ("l_x", "m_x_t", "m_y_t", "I_xx", "I_yy"):
             unit = units.loc[[row]].iloc[0].replace("m2", "m²")
-            rows.append(Comparison("R2", "III", f"{col} {row} (eqs 21-23)", p(row, col), float(tot[row]), unit, tol))
+            rows.append(Comparison("R2", "III", f"{col} {row} (eqs 21-23)", p(row, col), float(tot[row]), unit,
+                                   prec(row, col), why.TOTALS.get((col, row), ""), basis="arithmetic",
+                                   calibration=why.TOTALS_RELATION))
     return rows
 
 
-def _lateral_apparent_mass(p) -> list[Comparison]:
+def _lateral_apparent_mass(p, prec) -> list[Comparison]:
     """Lateral apparent mass by Lamb's spheroid plus a fin strip term, assumed fin geometry."""
     x, r = r2.hull_table()
     rho = langley.gas_density(molar_mass_kg_kmol=M_AIR)
@@ -92,12 +107,12 @@ def _lateral_apparent_mass(p) -> list[Comparison]:
     geo = why.LATERAL_GEOMETRY.format(le=le, span=span)
     return [
         Comparison("R2", "III", "analytical m_y,a (spheroid + fin strips, assumed fins)", p("m_y_a"),
-                   lat.m_y_a_kg, "kg", 0.15,
+                   lat.m_y_a_kg, "kg", prec("m_y_a"),
                    geo + why.LATERAL_MASS.format(lo=lo.m_y_a_kg - lat.m_y_a_kg, hi=hi.m_y_a_kg - lat.m_y_a_kg)),
-        Comparison("R2", "III", "analytical c (spheroid + fin strips, assumed fins)", p("c"), lat.c_m, "m", 0.10,
+        Comparison("R2", "III", "analytical c (spheroid + fin strips, assumed fins)", p("c"), lat.c_m, "m", prec("c"),
                    geo + why.LATERAL_CENTROID.format(lo=lo.c_m - lat.c_m, hi=hi.c_m - lat.c_m)),
         Comparison("R2", "III", "analytical I_yy,a (spheroid + fin strips, assumed fins)", p("I_yy_a"),
-                   lat.i_yy_a_kg_m2, "kg m²", 1.0,
+                   lat.i_yy_a_kg_m2, "kg m²", prec("I_yy_a"),
                    geo + why.LATERAL_INERTIA.format(hull_about_c=bound.hull_about_c_kg_m2, bound=bound.bound_kg_m2,
                                                     fin_station=bound.fin_station_m)),
     ]
@@ -109,4 +124,6 @@ def fig_15_slope() -> list[Comparison]:
     poly = r2.published_polynomials()
     return [Comparison("R2", "text", "C_Lα at α_t = 0 from the Fig. 15 fit",
                        published.value("R2", "text", "tow_fit", "CL_alpha_at_alpha_0"),
-                       float(poly.slopes(0.0)[0]), "1/rad", 0.02, why.FIG_15_SLOPE)]
+                       float(poly.slopes(0.0)[0]), "1/rad",
+                       published.precision("R2", "text", "tow_fit", "CL_alpha_at_alpha_0"), why.FIG_15_SLOPE,
+                       basis="arithmetic", calibration="slope at α_t = 0 of R2's own fitted C_L polynomial")]

@@ -7,6 +7,7 @@ import pandas as pd
 
 from .. import published
 from ..comparison import Comparison, register
+from ..explanations import r3_stability as why
 from ..diagnostics.r3_stability import (  # noqa: F401  (re-exported: importable from here as before)
     mode_comparison, polynomial_comparison, printed_modes, printout_model,
 )
@@ -14,13 +15,21 @@ from ..tethered import LinearModel, nearest_mode, printout_case
 
 __all__ = ["printed_modes", "mode_comparison", "polynomial_comparison"]
 
-# tolerances: the issue's targets (natural frequency 10 %, damping ratio 25 %)
-_TOL = {"natural_frequency": 0.10, "damped_frequency": 0.10, "damping_ratio": 0.25,
-        "real": 0.25, "time_to_half": 0.25}
-_WHY_ROLL = ("roll-mode damping depends on the side-force arm in R3's roll equation (RKA·sin θ "
-             "as the printout implies; the body arm RKA gives 38 % less) and on the sign of IXZB")
-_WHY_ZETA = ("damping comes from terms R3 does not print exactly (which point's velocity sets α, "
-             "q̄ and β; link drag at the midpoint); those choices move ζ by several per cent")
+
+
+def _kw(table: str) -> dict[str, str]:
+    """Basis and calibration of a printout's dynamic rows."""
+    cal = why.LATERAL_SETTINGS if table == "VIII" else why.VELOCITY_POINTS
+    return {"basis": "calibrated", "calibration": cal.name}
+
+
+def _reason(err: float, tol: float, text: str) -> str:
+    """``text`` if the row is outside its printed precision, else nothing."""
+    return "" if err <= tol else (text or why.PRINTED_DIGITS.format(err=err))
+
+
+#: §V.C quotes Table VIII's mode 2 rounded: scored once, in Table VIII.
+_TEXT_VIII = {"damped_frequency": "§V.C quotes 0.069 rad/s", "damping_ratio": "§V.C quotes ζ = 0.264"}
 
 
 def _root_rows(table: str, model: LinearModel) -> list[Comparison]:
@@ -37,13 +46,17 @@ def _root_rows(table: str, model: LinearModel) -> list[Comparison]:
             pub_v = float(r[col])
             comp_v = float(c[col])
             err = abs(comp_v - pub_v) / abs(pub_v)
-            why = ""
+            tol = published.precision("R3", table, name, col)
+            text = ""
             if err > 0.02:
-                why = _WHY_ROLL if (table == "VIII" and abs(pub_v - 0.07116) < 1e-6) else _WHY_ZETA
+                text = why.ROLL if (table == "VIII" and abs(pub_v - 0.07116) < 1e-6) else why.ZETA
+            kw = _kw(table)
+            if table == "VIII" and name == "mode 2" and col in _TEXT_VIII:
+                kw["also_published"] = _TEXT_VIII[col]
             unit = {"natural_frequency": "rad/s", "damped_frequency": "rad/s",
                     "damping_ratio": "", "time_to_half": "s"}[col]
             rows.append(Comparison("R3", table, f"{name} ({c['label']}) {col}", pub_v, comp_v,
-                                   unit, _TOL[col], why))
+                                   unit, tol, _reason(err, tol, text), **kw))
     return rows
 
 
@@ -52,10 +65,10 @@ def _polynomial_rows(table: str, model: LinearModel) -> list[Comparison]:
     rows = []
     for k, r in df.iterrows():
         err = abs(r["ratio"] - 1.0)
-        why = ("coefficients combine all roots; the lightly damped tether modes' damping errors "
-               "dominate the middle coefficients") if err > 0.02 else ""
+        tol = published.precision("R3", table, "polynomial", k)
         rows.append(Comparison("R3", table, f"characteristic polynomial {k} (common scale)",
-                               r["printed"], r["computed"], "", 0.35, why))
+                               r["printed"], r["computed"], "", tol, _reason(err, tol, why.POLYNOMIAL),
+                               **_kw(table)))
     return rows
 
 
@@ -77,34 +90,44 @@ def _shape_rows(table: str, model: LinearModel, modes_wanted: dict[int, tuple[st
             mag = float(r[f"{col}_magnitude"])
             comp = float(c[f"{name}_magnitude"])
             err = abs(comp - mag) / mag
-            why = ("shapes are printed normalized to the balloon angle; where it is a small part "
-                   "of the mode its ratio to the links is sensitive to the damping terms") if err > 0.02 else ""
+            tol = published.precision("R3", table, f"mode {m}", f"{col}_magnitude")
             rows.append(Comparison("R3", table, f"mode {m} {name}/{model.coordinates[0]} magnitude",
-                                   mag, comp, "rad/rad", 0.35, why))
+                                   mag, comp, "rad/rad", tol,
+                                   _reason(err, tol, why.SHAPE if err > 0.02 else ""), **_kw(table)))
             ph = float(r[f"{col}_phase"])
             if 20.0 < ph < 340.0:
                 cp = float(c[f"{name}_phase_deg"])
                 cp = ph + ((cp - ph + 180.0) % 360.0 - 180.0)
-                why = "phase relative to the balloon angle; see the magnitude row" if abs(cp - ph) > 0.02 * ph else ""
-                rows.append(Comparison("R3", table, f"mode {m} {name} phase", ph, cp, "deg",
-                                       0.35, why))
+                tol = published.precision("R3", table, f"mode {m}", f"{col}_phase")
+                err = abs(cp - ph) / ph
+                rows.append(Comparison("R3", table, f"mode {m} {name} phase", ph, cp, "deg", tol,
+                                       _reason(err, tol, why.PHASE if err > 0.02 else ""), **_kw(table)))
     return rows
 
 
-def _equilibrium_rows(table: str) -> list[Comparison]:
-    sys_ = printout_case(table)
-    eq = sys_.equilibrium()
-    pub = published.wide("R3", table).loc["equilibrium"]
-    out = [Comparison("R3", table, "trim pitch THEO", pub["THEO"], eq.theta_deg, "deg", 0.02,
-                      "θ₀ follows from a moment balance of nearly cancelling buoyancy, weight and "
-                      "aerodynamic moments about C; 0.01° on 1.4°")]
-    for i, g in enumerate(eq.link_elevation_deg, 1):
-        out.append(Comparison("R3", table, f"link elevation X10({i})", pub[f"X10({i})"], float(g),
-                              "deg", 0.005))
-    out.append(Comparison("R3", table, "RANGE of G", pub["RANGE"], eq.r3_range_ft, "ft", 0.02))
-    alt = eq.cg_altitude_ft + (sys_.ground_altitude_ft if table == "IX" else 0.0)
-    out.append(Comparison("R3", table, "ALTITUDE of G", pub["ALTITUDE"], alt,
-                          "ft MSL" if table == "IX" else "ft", 0.005))
+def _equilibrium_rows() -> list[Comparison]:
+    """Run 3's equilibrium, printed in both printouts: scored once, from Table IX.
+
+    It depends on where the airspeed is taken (G, one of the velocity points chosen on the
+    printouts: the wind varies with height), so these rows are calibrated too.
+    """
+    eq = printout_case("IX").equilibrium()
+    pub = published.wide("R3", "IX").loc["equilibrium"]
+    viii = published.wide("R3", "VIII").loc["equilibrium"]
+    ground = printout_case("IX").ground_altitude_ft
+    computed = {"THEO": eq.theta_deg, "RANGE": eq.r3_range_ft, "ALTITUDE": eq.cg_altitude_ft + ground,
+                **{f"X10({i})": float(g) for i, g in enumerate(eq.link_elevation_deg, 1)}}
+    items = {"THEO": ("trim pitch THEO", "deg"), "X10(1)": ("link elevation X10(1)", "deg"),
+             "X10(2)": ("link elevation X10(2)", "deg"), "X10(3)": ("link elevation X10(3)", "deg"),
+             "RANGE": ("RANGE of G", "ft"), "ALTITUDE": ("ALTITUDE of G", "ft MSL")}
+    out = []
+    for key, (item, unit) in items.items():
+        p, c = float(pub[key]), float(computed[key])
+        tol = published.precision("R3", "IX", "equilibrium", key)
+        also = f"Table VIII prints {viii[key]:g}" + (" ft above the anchor" if key == "ALTITUDE" else "")
+        out.append(Comparison("R3", "IX", item, p, c, unit, tol,
+                              _reason(abs(c - p) / abs(p), tol, why.TRIM if key == "THEO" else ""),
+                              also_published=also, **_kw("IX")))
     return out
 
 
@@ -112,10 +135,12 @@ def _equilibrium_rows(table: str) -> list[Comparison]:
 def table_ix() -> list[Comparison]:
     """R3 Table IX: run-3 longitudinal equilibrium, roots, polynomial and mode shapes."""
     model = printout_model("IX")
-    rows = _equilibrium_rows("IX")
-    rows.append(Comparison("R3", "IX", "dynamic pressure DYPRB",
-                           published.value("R3", "IX", "equilibrium", "DYPRB"),
-                           model.equilibrium.dynamic_pressure_psf, "lb/ft²", 0.01))
+    rows = _equilibrium_rows()
+    q_pub = published.value("R3", "IX", "equilibrium", "DYPRB")
+    q_tol = published.precision("R3", "IX", "equilibrium", "DYPRB")
+    q = model.equilibrium.dynamic_pressure_psf
+    rows.append(Comparison("R3", "IX", "dynamic pressure DYPRB", q_pub, q, "lb/ft²", q_tol,
+                           _reason(abs(q / q_pub - 1), q_tol, ""), **_kw("IX")))
     rows += _root_rows("IX", model)
     rows += _polynomial_rows("IX", model)
     rows += _shape_rows("IX", model, {m: (("gamma_1", "link1"), ("gamma_2", "link2"),
@@ -127,11 +152,12 @@ def table_ix() -> list[Comparison]:
 def table_viii() -> list[Comparison]:
     """R3 Table VIII: run-3 lateral roots, polynomial and mode shapes (printout's q̄ = 0.041)."""
     model = printout_model("VIII")
-    rows = _equilibrium_rows("VIII")
-    rows.append(Comparison("R3", "VIII", "dynamic pressure DYPRB (lateral program)",
-                           published.value("R3", "VIII", "equilibrium", "DYPRB"),
-                           model.dynamic_pressure_psf, "lb/ft²", 0.02,
-                           "printed to two figures"))
+    q_pub = published.value("R3", "VIII", "equilibrium", "DYPRB")
+    q_tol = published.precision("R3", "VIII", "equilibrium", "DYPRB")
+    rows = [Comparison("R3", "VIII", "dynamic pressure DYPRB (lateral program)", q_pub,
+                       model.dynamic_pressure_psf, "lb/ft²", q_tol,
+                       _reason(abs(model.dynamic_pressure_psf / q_pub - 1), q_tol, ""),
+                       basis="calibrated", calibration=why.LATERAL_SETTINGS.name)]
     rows += _root_rows("VIII", model)
     rows += _polynomial_rows("VIII", model)
     coords = (("phi", "phi"), ("sigma_1", "link1"), ("sigma_2", "link2"), ("sigma_3", "link3"))
@@ -145,5 +171,9 @@ def table_vii() -> list[Comparison]:
     model = printout_case("VII").longitudinal()
     pub = published.value("R3", "VII", "run 5 mode 1", "damped_frequency")
     c = nearest_mode(model.modes(), pub, False)
-    return [Comparison("R3", "VII", f"run 5 first mode ({c['label']}) damped frequency", pub,
-                       float(c["damped_frequency"]), "rad/s", 0.10)]
+    comp = float(c["damped_frequency"])
+    tol = published.precision("R3", "VII", "run 5 mode 1", "damped_frequency")
+    return [Comparison("R3", "VII", f"run 5 first mode ({c['label']}) damped frequency", pub, comp,
+                       "rad/s", tol, _reason(abs(comp / pub - 1), tol, ""), basis="held-out",
+                       calibration=why.VELOCITY_POINTS.name,
+                       also_published="§V.C repeats 0.1132 rad/s as run 5's predicted frequency")]

@@ -1,13 +1,22 @@
-"""R4: LACATE Table 1 (derived properties) and Table 2 (modal analysis)."""
+"""R4: LACATE Table 1 (derived properties) and Table 2 (modal analysis).
+
+Tolerances are the printed precision (half a unit in the last printed digit,
+:func:`tbal.published.precision`).  Each quantity is scored once: Table 2 prints
+every mode's frequency and period (τ = 2π/Ω), so the period goes to ``also_published``.
+"""
 
 from __future__ import annotations
 
 from .. import published
-from ..explanations.r4_highalt import K0_AIR, K0_HELIUM, MODE_2_FREQUENCY
+from ..explanations import r4_highalt as why
 from ..highalt import lacate
 from ..comparison import Comparison, register
 
 __all__ = ["table_1_derived", "table_2_modes"]
+
+
+def _p(table: str, row: str, column: str) -> float:
+    return published.precision("R4", table, row, column)
 
 
 @register("R4", "1")
@@ -15,40 +24,55 @@ def table_1_derived() -> list[Comparison]:
     """R4 Table 1: the properties R4 derived from the others (D, m0*, I11*, K(0))."""
     s = lacate()
     pub = lambda row: published.value("R4", "1", row, "us")  # noqa: E731
+    si = lambda row: published.value("R4", "1", row, "si")  # noqa: E731
     omega_2 = s.modes(1).frequencies[1]
-    rows = [
+    k0_air = s.replace(gamma_h=1.4).buoyancy_spring()
+    return [
         Comparison("R4", "1", "D = (6 V_b/π)^(1/3)", pub("D"), s.equivalent_diameter(), "ft",
-                   0.005),
+                   _p("1", "D", "us"), why.D_ROUNDED, basis="arithmetic",
+                   calibration="sphere of Table 1's volume V_b: D = (6 V_b/π)^(1/3)",
+                   also_published=f"Table 1 also prints {si('D'):g} m"),
         Comparison("R4", "1", "m0* = ρ_a V_b / 2 (sphere)", pub("m0_star"), s.apparent_mass(0.5),
-                   "slug", 0.005),
+                   "slug", _p("1", "m0_star", "us"), why.M0_ROUNDED, basis="arithmetic",
+                   calibration="half the air displaced by Table 1's V_b at Table 1's ρ_a",
+                   also_published=f"Table 1 also prints {si('m0_star'):g} kg"),
         Comparison("R4", "1", "I11* from eq. 9 at the balloon pendulation frequency",
-                   pub("I11_star"), s.apparent_spin_inertia(omega_2), "slug·ft²", 0.01),
+                   pub("I11_star"), s.apparent_spin_inertia(omega_2), "slug·ft²",
+                   _p("1", "I11_star", "us"), basis="calibrated", calibration=why.EQ9_FORM.name,
+                   also_published="Table 1 prints the same value for I22*"),
         Comparison("R4", "1", "K(0) from eq. 6, γ = 5/3 (helium)", pub("K0"),
-                   s.buoyancy_spring(), "lb/ft", 0.40, K0_HELIUM),
-        Comparison("R4", "1", "K(0) from eq. 6, γ = 1.4", pub("K0"),
-                   s.replace(gamma_h=1.4).buoyancy_spring(), "lb/ft", 0.05, K0_AIR),
+                   s.buoyancy_spring(), "lb/ft", _p("1", "K0", "us"),
+                   why.K0_HELIUM.format(air=k0_air, air_err=100 * abs(k0_air / pub("K0") - 1))),
     ]
-    return rows
 
 
 @register("R4", "2")
 def table_2_modes() -> list[Comparison]:
-    """R4 Table 2: natural frequencies, periods and eigenvectors of the pendulation plane."""
+    """R4 Table 2: natural frequencies and eigenvectors of the pendulation plane."""
     res = lacate().modal_analysis(1)
+    t2 = published.table("R4", "2")
+    period = {int(r.row): r.value for r in t2.itertuples() if r.column == "period"}
     rows = []
-    for r in published.table("R4", "2").itertuples():
+    for r in t2.itertuples():
         mode = int(r.row)
+        tol = _p("2", r.row, r.column)
+        kw: dict[str, str] = {}
+        if r.column == "period":
+            continue
         if r.column == "frequency":
-            computed = res.loc[mode, "frequency_rad_s"]
-            # two decimals printed: 0.14 stands for 0.135 .. 0.145 (± 3.6 %)
-            tol, why = (0.036, MODE_2_FREQUENCY) if mode == 2 else (0.01, "")
-            unit = "rad/s"
-        elif r.column == "period":
-            computed, tol, why, unit = res.loc[mode, "period_s"], 0.01, "", "s"
+            computed, unit = res.loc[mode, "frequency_rad_s"], "rad/s"
+            if mode in period:
+                kw["also_published"] = f"Table 2 also prints the period, {period[mode]:g} s"
         else:
             coord = {"x_u": "x_u1", "x_theta1": "x_theta1_1", "x_theta2": "x_theta1_2",
                      "x_theta3": "x_theta1_3"}[r.column]
-            computed, tol, why, unit = res.loc[mode, coord], 0.05, "", r.unit
+            computed, unit = res.loc[mode, coord], r.unit
+            if r.column == "x_u":
+                kw.update(basis="arithmetic", calibration=why.NORMALIZATION)
+            elif r.column == "x_theta2" and mode in (3, 4):
+                kw["explanation"] = why.MODE_3_4_SHAPES
+            elif abs(float(computed) - r.value) > tol * max(abs(r.value), 1e-300):
+                kw["explanation"] = why.MODE_SHAPE_DIGITS
         rows.append(Comparison("R4", "2", f"mode {mode} {r.column}", r.value, float(computed),
-                               unit, tol, why))
+                               unit, tol, **kw))
     return rows

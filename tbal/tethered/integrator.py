@@ -38,6 +38,8 @@ from .equilibrium import equilibrium as _equilibrium
 from .system import TetheredBalloon
 
 __all__ = [
+    "MAX_OUTPUT_POINTS",
+    "MAX_DURATION_S",
     "displaced_coordinates",
     "artificial_payload_slug",
     "Simulation",
@@ -47,6 +49,10 @@ __all__ = [
     "r3_lateral_program_conditions",
 ]
 
+#: default cap on the output times of one :func:`simulate` run.
+MAX_OUTPUT_POINTS: int = 200_000
+#: default cap on the simulated time of one :func:`simulate` run, s (an hour of flight).
+MAX_DURATION_S: float = 3600.0
 
 
 def displaced_coordinates(
@@ -261,6 +267,19 @@ class Simulation:
         return pd.DataFrame(data, index=pd.Index(self.t_s, name="time_s"))
 
 
+def _check_caps(duration_s: float, dt: float, max_points: float, max_duration_s: float) -> None:
+    cap = float(check_array(max_points, "max_points", 1.0))
+    longest = float(check_array(max_duration_s, "max_duration_s", 0.0, lo_open=True, unit="s"))
+    if duration_s > longest:
+        raise ValueError(f"duration_s must lie in (0, {longest:g}] s; got {duration_s:g} s "
+                         f"(pass max_duration_s={duration_s:g} to go past the cap deliberately)")
+    n = duration_s / dt + 1.0
+    if n > cap:
+        raise ValueError(
+            f"duration_s / output_step_s asks for {n:,.0f} output times; the cap is {cap:,.0f} "
+            f"(pass max_points={int(np.ceil(n))} to go past it deliberately)")
+
+
 def _breakpoints(gust, t_start: float, t_end: float, extra: Sequence[float]) -> list[float]:
     pts = set(float(x) for x in extra)
     if gust is not None:
@@ -283,6 +302,8 @@ def simulate(
     start_time_s: float = 0.0,
     max_yaw_deg: float | None = None,
     label: str = "",
+    max_points: int = MAX_OUTPUT_POINTS,
+    max_duration_s: float = MAX_DURATION_S,
 ) -> Simulation:
     """Integrate the nonlinear 3-D equations of motion.
 
@@ -322,6 +343,13 @@ def simulate(
         balloon has turned away from the wind (see :attr:`Simulation.stopped_s`).
     label : str
         Case description.
+    max_points : int
+        Cap on the number of output times, ``duration_s / output_step_s + 1``
+        (default :data:`MAX_OUTPUT_POINTS`); checked before anything is
+        integrated or allocated.  Raise it to go past the cap deliberately.
+    max_duration_s : float
+        Cap on ``duration_s``, s (default :data:`MAX_DURATION_S`), which bounds
+        the integration's work; raise it deliberately for a longer run.
 
     Returns
     -------
@@ -330,11 +358,12 @@ def simulate(
     Raises
     ------
     ValueError
-        For bad input, or if the integration fails.
+        For bad input, a run beyond the caps, or if the integration fails.
     """
     t_start = float(check_array(start_time_s, "start_time_s", 0.0, np.inf, unit="s"))
     t_end = t_start + float(check_array(duration_s, "duration_s", 0.0, np.inf, lo_open=True, unit="s"))
     dt = float(check_array(output_step_s, "output_step_s", 0.0, np.inf, lo_open=True, unit="s"))
+    _check_caps(t_end - t_start, dt, max_points, max_duration_s)
     extra = float(check_array(release_payload_slug, "release_payload_slug", 0.0, unit="slug"))
     t_rel = float(check_array(release_time_s, "release_time_s", 0.0, np.inf, lo_open=True, unit="s"))
     n = system.n_coordinates

@@ -7,7 +7,8 @@ This module gathers the simulation API (it was ``tbal.simulate``):
   equations of :mod:`tbal.tethered.equations`), :class:`Simulation`,
   :func:`release_test`, :func:`displaced_coordinates`,
   :func:`artificial_payload_slug`, :func:`lateral_velocity_rates`,
-  :func:`r3_lateral_program_conditions`;
+  :func:`r3_lateral_program_conditions`; the caps on one run's work,
+  :data:`MAX_OUTPUT_POINTS` and :data:`MAX_DURATION_S`;
 * :mod:`tbal.tethered.damping` — :func:`scale_lateral_damping` and the damping
   thresholds (:func:`diverges`, :func:`linear_damping_threshold`,
   :func:`nonlinear_damping_threshold`);
@@ -28,11 +29,13 @@ from .cases import r3_gust_response, r3_run3_release, r3_run5_release
 from .damping import (LATERAL_DAMPING_DERIVATIVES, diverges, linear_damping_threshold,
                       nonlinear_damping_threshold, scale_lateral_damping)
 from .gusts import Gust, GustSequence
-from .integrator import (Simulation, artificial_payload_slug, displaced_coordinates,
-                         lateral_velocity_rates, r3_lateral_program_conditions, release_test,
+from .integrator import (MAX_DURATION_S, MAX_OUTPUT_POINTS, Simulation, artificial_payload_slug,
+                         displaced_coordinates, lateral_velocity_rates, r3_lateral_program_conditions, release_test,
                          simulate)
 
 __all__ = [
+    "MAX_OUTPUT_POINTS",
+    "MAX_DURATION_S",
     "Gust",
     "GustSequence",
     "LATERAL_DAMPING_DERIVATIVES",
