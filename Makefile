@@ -1,7 +1,7 @@
 # tbal — build the book and run the tests.  Every target sets up .venv first,
 # from requirements.txt, with nothing but Python 3.11 installed.
 #   make book    the warning-free book in _build/html
-#   make test    unit tests, every notebook (nbval), the book, then the browser test
+#   make test    every notebook (nbval), the book, then the unit tests beside the browser test
 #   make bench   benchmarks/run.py (timings and ratios, one run)
 PYTHON ?= python3
 VENV   := .venv
@@ -87,8 +87,14 @@ notebooks: $(STAMP)
 browser: $(STAMP)
 	TBAL_BROWSER_REQUIRED=1 $(BIN)/python -m pytest tests/ -m browser
 
-test: unit notebooks book
-	TBAL_BROWSER_REQUIRED=1 $(BIN)/python -m pytest tests/ -m browser
+# The browser test mostly waits on chromium, so it runs beside the unit tests (its report
+# is printed after theirs); both must pass.
+test: notebooks book
+	@TBAL_BROWSER_REQUIRED=1 $(BIN)/python -m pytest tests/ -m browser > _build/browser-test.log 2>&1 & \
+	browser=$$!; \
+	$(BIN)/python -m pytest tests/ -m "not browser" -n 2; unit=$$?; \
+	wait $$browser; status=$$?; cat _build/browser-test.log; \
+	test $$unit -eq 0 && test $$status -eq 0
 
 bench: $(STAMP) static
 	env -u MPLBACKEND $(BIN)/python benchmarks/run.py

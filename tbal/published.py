@@ -56,6 +56,38 @@ def _load() -> pd.DataFrame:
     return out
 
 
+@lru_cache(maxsize=1)
+def _by_table() -> dict[tuple[str, str], pd.DataFrame]:
+    df = _load()
+    return {(str(r), str(t)): g.reset_index(drop=True)
+            for (r, t), g in df.groupby(["report", "table"], sort=False)}
+
+
+@lru_cache(maxsize=1)
+def _numbers() -> dict[tuple[str, str, str, str], tuple[float, str]]:
+    df = _load()
+    return {(r, t, row, col): (float(v), txt) for r, t, row, col, v, txt in zip(
+        df["report"], df["table"], df["row"], df["column"], df["value"], df["value_text"])}
+
+
+@lru_cache(maxsize=None)
+def _wide(report: str, table_id: str) -> pd.DataFrame:
+    df = table(report, table_id)
+    rows = list(dict.fromkeys(df["row"]))
+    cols = list(dict.fromkeys(df["column"]))
+    out = df.pivot(index="row", columns="column", values="value")
+    return out.reindex(index=rows, columns=cols)
+
+
+def _number(report: str, table_id: str, row: str, column: str) -> tuple[float, str]:
+    try:
+        return _numbers()[(report, table_id, str(row), str(column))]
+    except KeyError:
+        table(report, table_id)  # a table that does not exist says so
+        raise ValueError(
+            f"no published number {report}/{table_id} row={row!r} column={column!r}") from None
+
+
 def all_numbers() -> pd.DataFrame:
     """Every published number of every report.
 
@@ -100,12 +132,11 @@ def table(report: str, table: str) -> pd.DataFrame:
     ValueError
         If no such table is registered (the message lists those that are).
     """
-    df = _load()
-    sel = df[(df["report"] == report) & (df["table"] == table)]
-    if sel.empty:
-        have = sorted({f"{r}/{t}" for r, t in zip(df["report"], df["table"])})
+    sel = _by_table().get((report, table))
+    if sel is None:
+        have = sorted(f"{r}/{t}" for r, t in _by_table())
         raise ValueError(f"no published table {report}/{table}; available: {have}")
-    return sel.reset_index(drop=True)
+    return sel.copy()
 
 
 def wide(report: str, table_id: str) -> pd.DataFrame:
@@ -123,11 +154,7 @@ def wide(report: str, table_id: str) -> pd.DataFrame:
     pandas.DataFrame
         Index ``row`` (in file order), one column per printed column.
     """
-    df = table(report, table_id)
-    rows = list(dict.fromkeys(df["row"]))
-    cols = list(dict.fromkeys(df["column"]))
-    out = df.pivot(index="row", columns="column", values="value")
-    return out.reindex(index=rows, columns=cols)
+    return _wide(report, table_id).copy()
 
 
 def value(report: str, table_id: str, row: str, column: str) -> float:
@@ -147,11 +174,7 @@ def value(report: str, table_id: str, row: str, column: str) -> float:
     ValueError
         If it is not registered.
     """
-    df = table(report, table_id)
-    sel = df[(df["row"] == str(row)) & (df["column"] == str(column))]
-    if sel.empty:
-        raise ValueError(f"no published number {report}/{table_id} row={row!r} column={column!r}")
-    return float(sel["value"].iloc[0])
+    return _number(report, table_id, row, column)[0]
 
 
 def errata() -> pd.DataFrame:
@@ -221,10 +244,6 @@ def precision(report: str, table_id: str, row: str, column: str) -> float:
     ValueError
         If the number is not registered.
     """
-    df = table(report, table_id)
-    sel = df[(df["row"] == str(row)) & (df["column"] == str(column))]
-    if sel.empty:
-        raise ValueError(f"no published number {report}/{table_id} row={row!r} column={column!r}")
-    r = sel.iloc[0]
-    h = half_unit(r["value_text"])
-    return h / abs(float(r["value"])) if float(r["value"]) != 0 else h
+    val, text = _number(report, table_id, row, column)
+    h = half_unit(text)
+    return h / abs(val) if val != 0 else h
