@@ -210,7 +210,6 @@ def _trim_model(source: str) -> TrimModel:
     grid = np.linspace(5.0, 120.0, 231)
     j = int(np.argmin([sse(g) for g in grid]))
     from scipy.optimize import minimize_scalar
-
     v_c = float(minimize_scalar(sse, bounds=(grid[max(j - 1, 0)], grid[min(j + 1, 230)]),
                                 method="bounded", options={"xatol": 1e-8}).x)
     pts = _trim_table(source)
@@ -396,8 +395,7 @@ class CoefficientFit:
     cd: tuple[float, ...]
 
     def _alpha(self, alpha_deg: ArrayLike) -> np.ndarray:
-        # the fits are used beyond their data inside the stated envelope (flagged by
-        # extrapolation_notes); beyond it the straight-line lift has no basis
+        # used beyond the data inside the envelope (extrapolation_notes flags it), never outside
         lo, hi = ALPHA_ENVELOPE_DEG
         a = check_array(alpha_deg, "alpha_deg", -np.inf, np.inf, unit="deg")
         if np.any((a < lo) | (a > hi)):
@@ -445,24 +443,35 @@ class CoefficientFit:
 
 
 @lru_cache(maxsize=None)
-def fit(shape: str) -> CoefficientFit:
+def fit(shape: str, exclude: tuple[str, ...] = ()) -> CoefficientFit:
     """Fit ``C_L(α)`` and ``C_D(α)`` to the back-calculated coefficients.
 
     Parameters
     ----------
     shape : str
         Shape name (see the module notes for the shapes without data).
+    exclude : tuple of str
+        Table XII systems left out (leave-one-system-out folds); default none.
 
     Returns
     -------
     CoefficientFit
         BJ: line for C_L, parabola for C_D over its six trims; other shapes:
-        lines through their two points.
+        lines through their two points (C_D a line below four distinct trims).
+
+    Raises
+    ------
+    ValueError
+        If ``exclude`` names an unknown system or leaves fewer than two trims.
     """
-    name = get_shape(shape).name
-    src = _COEFF_SOURCE[name]
+    src = _COEFF_SOURCE[name := get_shape(shape).name]
     pts = coefficient_points()
-    pts = pts[pts["shape"] == src].groupby("alpha_deg", as_index=False)[["cl", "cd"]].mean()
+    if set(exclude) - set(pts["system"]):
+        raise ValueError(f"exclude must name Table XII systems {tuple(pts['system'].unique())}; got {exclude}")
+    pts = pts[(pts["shape"] == src) & ~pts["system"].isin(exclude)]
+    pts = pts.groupby("alpha_deg", as_index=False)[["cl", "cd"]].mean()
+    if len(pts) < 2:
+        raise ValueError(f"exclude={exclude} leaves {len(pts)} {src} trim(s); a fit needs two")
     a = pts["alpha_deg"].to_numpy()
     cl = pts["cl"].to_numpy()
     cd = pts["cd"].to_numpy()
@@ -545,6 +554,7 @@ def loads(
     condition: str = "survival",
     wind_knots: ArrayLike | None = None,
     alpha_deg: ArrayLike | None = None,
+    coefficient_fit: CoefficientFit | None = None,
 ) -> AeroLoads:
     """Aerodynamic lift and drag at trim in a design wind.
 
@@ -562,6 +572,9 @@ def loads(
         Wind speed, knots; default the R1 design wind of ``condition``.
     alpha_deg : float or array_like, optional
         Angle of attack, deg; default the trim angle at that wind.
+    coefficient_fit : CoefficientFit, optional
+        Coefficients; default :func:`fit` of ``shape`` (or a leave-one-out
+        fold, ``fit(shape, exclude=...)``).
 
     Returns
     -------
@@ -571,7 +584,8 @@ def loads(
     vol = check_array(volume_ft3, "volume_ft3", 0.0, np.inf, lo_open=True, unit="ft³")
     v = design_wind_knots(altitude_ft, condition) if wind_knots is None else wind_knots
     a = trim_angle_deg(shape, altitude_ft, condition, wind_knots=v) if alpha_deg is None else alpha_deg
-    cl, cd = coefficients(shape, a)
+    cl, cd = (coefficients(shape, a) if coefficient_fit is None else
+              (coefficient_fit.lift_coefficient(a), coefficient_fit.drag_coefficient(a)))
     q = dynamic_pressure(altitude_ft, v)
     ref = np.asarray(q) * vol ** (2.0 / 3.0)
     like = np.broadcast_arrays(ref, np.asarray(cl))[0]

@@ -60,6 +60,21 @@ def test_two_point_fits_exact():
     assert aero.fit("gac1649_thick").source == "bj"
 
 
+def test_leave_one_system_out_fit():
+    full = aero.fit("bj")
+    assert aero.fit("bj", exclude=()) == full
+    f = aero.fit("bj", exclude=("bj_500k_nolaro",))
+    assert len(f.alpha_deg) == 4 and len(f.cd_poly) == 3
+    assert f.alpha_max_deg < full.alpha_max_deg
+    v = aero.fit("vee", exclude=("vee_144k_amgal",))
+    assert_allclose(v.lift_coefficient(np.array(v.alpha_deg)), v.cl, rtol=1e-12)
+    ld = aero.loads("vee", 80_000.0, 10_000.0, "survival", coefficient_fit=v)
+    assert_allclose([ld.lift_lb, ld.drag_lb], [6427.0, 2422.0], rtol=2e-3)
+    base = aero.loads("bj", 6e4, 10_000.0, "survival")
+    same = aero.loads("bj", 6e4, 10_000.0, "survival", coefficient_fit=full)
+    assert_allclose([same.lift_lb, same.drag_lb], [base.lift_lb, base.drag_lb], rtol=1e-15)
+
+
 def test_loads_reproduce_table_xii_vee():
     ld = aero.loads("vee", 80_000.0, 10_000.0, "survival")
     # R1 Table XII: L = 6,427 lb, D = 2,422 lb
@@ -75,6 +90,8 @@ def test_loads_reproduce_table_xii_vee():
     (lambda: aero.dynamic_pressure(10_000.0, -1.0), "wind_knots"),
     (lambda: aero.loads("bj", -1.0, 10_000.0), "volume_ft3"),
     (lambda: aero.fit("blimp"), "shape"),
+    (lambda: aero.fit("bj", exclude=("blimp_1k",)), "exclude"),
+    (lambda: aero.fit("vee", exclude=("vee_80k_nolaro", "vee_144k_amgal")), "exclude"),
 ])
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):

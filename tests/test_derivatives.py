@@ -160,11 +160,17 @@ def test_bad_condition():
 
 
 # R3 Table V, "Static Aerodynamic Stability Derivatives" (slopes of the sideslip table)
-@pytest.mark.parametrize("col", ["CY_psi", "CY_v", "Cn_psi", "Cn_v", "Cl_psi", "Cl_v"])
-def test_r3_table_v_slopes(col):
+# Table V prints each slope on ψ and on v/V = β = −ψ: scored once, on ψ, the other in also_published
+@pytest.mark.parametrize("coef", ["CY", "Cn", "Cl"])
+def test_r3_table_v_slopes(coef):
     rows = {c.item: c for c in r1_derivatives.r3_static_derivatives()}
-    c = rows[f"static {col}"]
-    assert_allclose(c.computed, published.value("R3", "V", "static", col), rtol=0.005)
+    assert set(rows) == {"static CY_psi", "static Cn_psi", "static Cl_psi"}
+    c = rows[f"static {coef}_psi"]
+    assert_allclose(c.computed, published.value("R3", "V", "static", f"{coef}_psi"), rtol=0.005)
+    # the lateral-velocity slope R3 prints is the same quantity with the opposite sign
+    p_v = published.value("R3", "V", "static", f"{coef}_v")
+    assert_allclose(-c.computed, p_v, rtol=0.005)
+    assert f"{coef}_v = {p_v:+g}/rad" in c.also_published
 
 
 def test_r3_trim_inputs():

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from tbal import published, scorecard
+from tbal import aero, published, scorecard
 from tbal.calibrations import CALIBRATIONS
 from tbal.diagnostics import r1_sizing as diag
 from tbal.explanations import r1_sizing as why
@@ -71,11 +71,71 @@ def test_duplicates_are_scored_once(card):
     assert xii.loc["bj_500k_nolaro balloon_weight_lb", "also_published"] == "Table VII prints 8,933"
 
 
-def test_vee_and_gac_loads_are_calibrated_identities(card):
+def test_vee_and_gac_loads_are_held_out_by_system(card):
     rows = card[card["item"].str.match(r"(vee|gac1649)_.* (lift|drag)_(survival|operational)_lb")]
     assert len(rows) == 16
-    assert (rows["basis"] == "calibrated").all()
-    assert rows["rel_error"].max() < 1e-3
+    assert (rows["basis"] == "held-out").all()
+    assert (rows["calibration"] == why.CAL_COEFFICIENTS).all()
+    assert rows["rel_error"].max() < 2e-3  # the sister system's curve: R1 used one per shape
+
+
+def test_coefficient_rows_are_held_out(card):
+    xii = card[card["calibration"] == why.CAL_COEFFICIENTS]
+    assert len(xii) == 74
+    assert (xii["basis"] == "held-out").all()
+    assert "leave-one-system-out" in CALIBRATIONS[why.CAL_COEFFICIENTS].held_out
+
+
+def test_coefficient_fold_excludes_its_own_system():
+    for system in ("bj_46k_nolaro", "vee_80k_nolaro", "gac1649_133k_amgal"):
+        f = diag.held_out_coefficient_fit(system)
+        assert diag.coefficient_folds(system) == (system,)
+        pts = aero.coefficient_points()
+        own = pts[pts["system"] == system]
+        others = pts[(pts["shape"] == own["shape"].iloc[0]) & (pts["system"] != system)]
+        assert_allclose(sorted(set(f.alpha_deg)), sorted(set(others["alpha_deg"])), rtol=1e-12)
+    with pytest.raises(ValueError, match="system"):
+        diag.coefficient_folds("blimp_1k")
+
+
+def test_held_out_loads_do_not_move_with_their_own_published_loads(monkeypatch):
+    from tbal import r1_inputs
+    c = r1_inputs.table_xii_cases().loc["bj_60k_nolaro"]
+    ls = 900.0
+    before = diag.held_out_loads("bj_60k_nolaro", c.volume_ft3, c.altitude_ft, ls, "nolaro")
+    real = r1_inputs.table_xii_loads
+
+    def scaled() -> pd.DataFrame:
+        t = real().copy()
+        mine = t["system"] == "bj_60k_nolaro"
+        for col in ("lift_survival_lb", "drag_survival_lb", "lift_operational_lb", "drag_operational_lb"):
+            t.loc[mine, col] *= 1.2
+        return t
+
+    monkeypatch.setattr(r1_inputs, "table_xii_loads", scaled)
+    aero.fit.cache_clear()
+    diag.held_out_coefficient_fit.cache_clear()
+    try:
+        after = diag.held_out_loads("bj_60k_nolaro", c.volume_ft3, c.altitude_ft, ls, "nolaro")
+        moved = aero.fit("bj").cl_poly
+    finally:
+        monkeypatch.undo()
+        aero.fit.cache_clear()
+        diag.held_out_coefficient_fit.cache_clear()
+    for k in before:
+        assert_allclose(after[k], before[k], rtol=1e-12)
+    assert abs(moved[1] / aero.fit("bj").cl_poly[1] - 1) > 1e-3  # the adopted fit does move
+
+
+def test_cable_duplicates_note_their_prints(card):
+    xii = card.set_index("item")
+    xiii = published.value("R1", "XIII", "0", "tension_lb")
+    assert xii.loc["bj_46k_nolaro tension_operational_lb", "also_published"] == (
+        f"Table XIII prints {xiii:.0f}; Table XIV prints 1115")
+    assert xii.loc["bj_500k_nolaro tether_od_in", "also_published"] == "Table XIV prints 0.08281 ft"
+    assert (card[card["item"].str.endswith("tension_operational_lb")]["also_published"] != "").all()
+    wind = card[(card["table"] == "wind")].set_index("item")
+    assert wind.loc["5000 ft operational", "also_published"].endswith("Table XIII prints 52.37 ft/s")
 
 
 def test_weight_rows_are_held_out(card):

@@ -15,13 +15,16 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar
 
-from .. import published, r1_inputs, shapes, sizing, weights
+from .. import aero, published, r1_inputs, shapes, sizing, weights
 from ..shapes import PRESSURIZATION
+from ..sizing_rules import sized_tether
+from ..units import IN_FT
 
 __all__ = ["table_ii_frames", "published_weights", "weight_calibration",
            "smallest_volumes", "WEIGHT_KEY", "WeightFit", "weight_quantities",
            "fit_weight_inputs", "adopted_weight_fit", "held_out_weight_fit",
-           "amgal_shortfalls"]
+           "amgal_shortfalls", "coefficient_folds", "held_out_coefficient_fit",
+           "held_out_loads"]
 
 #: the columns that identify one published balloon weight (a quantity).
 WEIGHT_KEY: list[str] = ["shape", "volume_ft3", "altitude_ft", "payload_lb"]
@@ -317,3 +320,85 @@ def amgal_shortfalls(systems: pd.DataFrame) -> pd.DataFrame:
             for k in keys}
     held = {k: max([need[j] for j in keys if j != k], default=0.0) for k in keys}
     return pd.DataFrame({"needed": need, "held_out": held, "required_lb": req})
+
+
+def coefficient_folds(system: str) -> tuple[str, ...]:
+    """The Table XII systems a leave-one-system-out coefficient fit leaves out.
+
+    Parameters
+    ----------
+    system : str
+        Table XII system key (e.g. ``"bj_60k_nolaro"``).
+
+    Returns
+    -------
+    tuple of str
+        ``(system,)`` when another Table XII system has the same load shape (the
+        fold is a prediction); ``()`` when it is its shape's only system (the
+        adopted fit, calibrated on the row itself).
+
+    Raises
+    ------
+    ValueError
+        If ``system`` is not a Table XII system.
+    """
+    t = r1_inputs.table_xii_loads().set_index("system")
+    if system not in t.index:
+        raise ValueError(f"system must be one of {', '.join(t.index)}; got {system!r}")
+    return (system,) if int((t["shape"] == t.loc[system, "shape"]).sum()) > 1 else ()
+
+
+@lru_cache(maxsize=None)
+def held_out_coefficient_fit(system: str) -> aero.CoefficientFit:
+    """:func:`tbal.aero.fit` of a system's shape without that system's own Table XII loads.
+
+    Parameters
+    ----------
+    system : str
+        Table XII system key.
+
+    Returns
+    -------
+    tbal.aero.CoefficientFit
+        Fitted to the other systems of the same load shape at their trims
+        (the adopted fit when the system is its shape's only one).
+    """
+    shape = r1_inputs.table_xii_loads().set_index("system").loc[system, "shape"]
+    return aero.fit(str(shape), exclude=coefficient_folds(system))
+
+
+def held_out_loads(system: str, volume_ft3: float, altitude_ft: float, net_static_lift_lb: float,
+                   tether_kind: str) -> dict[str, float]:
+    """A Table XII system's loads, tension and NOLARO tether with its held-out coefficients.
+
+    Parameters
+    ----------
+    system : str
+        Table XII system key.
+    volume_ft3, altitude_ft : float
+        Hull volume (ft³) and design altitude (ft).
+    net_static_lift_lb : float
+        Net static lift L_S, lb.
+    tether_kind : {"nolaro", "amgal"}
+        Tether construction (the strength and diameter are given for NOLARO only).
+
+    Returns
+    -------
+    dict of str to float
+        The Table XII columns ``lift_{c}_lb, drag_{c}_lb, total_lift_{c}_lb,
+        tension_{c}_lb`` for both conditions (lb) and, for NOLARO,
+        ``tether_breaking_strength_lb`` (lb) and ``tether_od_in`` (in).
+    """
+    f = held_out_coefficient_fit(system)
+    out: dict[str, float] = {}
+    for cond in aero.CONDITIONS:
+        ld = aero.loads(f.shape, volume_ft3, altitude_ft, cond, coefficient_fit=f)
+        out[f"lift_{cond}_lb"], out[f"drag_{cond}_lb"] = float(ld.lift_lb), float(ld.drag_lb)
+        out[f"total_lift_{cond}_lb"] = net_static_lift_lb + float(ld.lift_lb)
+        out[f"tension_{cond}_lb"] = float(np.hypot(out[f"total_lift_{cond}_lb"], ld.drag_lb))
+    if tether_kind == "nolaro":
+        req = sizing.safety_factor("nolaro") * out["tension_survival_lb"]
+        bs, dia, _ = sized_tether("nolaro", np.array([req]), 0.0)
+        out["tether_breaking_strength_lb"] = float(bs[0])
+        out["tether_od_in"] = float(dia[0]) / IN_FT
+    return out

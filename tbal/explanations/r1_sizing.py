@@ -76,11 +76,20 @@ COEFFICIENTS = declare(Calibration(
            "through their two trims (α in deg)"),
     inferred_from=("the survival and operational lift and drag of the eight Table XII systems, "
                    "divided by q ∀^(2/3) at the Table VI trim angles (R1's Figs 5-7 are illegible)"),
-    reproduces=("Table XII lift, drag, total lift, tension and tether strength (an identity for "
-                "the Vee and GAC 1649, a fit for the BJ); every load that uses the coefficients"),
-    held_out=("not yet held out in Table XII: tbal.aero.fit uses all eight systems (a leave-one-"
-              "system-out fit needs an exclusion option in tbal.aero.fit); the R1 §VI numbers, "
-              "which were not fitted, test the BJ coefficients"),
+    reproduces=("Table XII lift, drag, total lift, tension and NOLARO tether of the eight "
+                "systems; every load that uses the coefficients"),
+    held_out=("leave-one-system-out over the eight Table XII systems (tbal.diagnostics.r1_sizing."
+              "held_out_coefficient_fit, i.e. tbal.aero.fit(shape, exclude=(system,))): each "
+              "system's lift, drag, total lift, tension and NOLARO tether use coefficients fitted "
+              "to the other systems of its shape at their trims, so those rows are held-out. The "
+              "BJ fold keeps a C_L line and C_D parabola through the other three BJ systems "
+              "(leaving out the 5,000-ft or the 20,000-ft system extrapolates to its trims); the "
+              "Vee and GAC 1649 folds are lines through the sister system's two 10,000-ft trims, "
+              "which tests only that one curve serves both sizes (R1 read both from the same "
+              "figure), not the curve's shape. Every shape with Table XII loads has at least two "
+              "systems; a shape with one system would have nothing to hold out and its rows would "
+              "stay calibrated. The Amgal sizes still use the tension of the adopted fit; the R1 "
+              "§VI numbers, which were not fitted, test the BJ coefficients too"),
     module="tbal.aero.fit"))
 
 AMGAL = declare(Calibration(
@@ -120,12 +129,15 @@ XII_AMGAL_BJ = ("held out, the other two selections allow only {shortfall:.1%} s
 XII_NOLARO_DIAMETER = "NOLARO diameter from the Table IX construction at the computed strength"
 XII_WEIGHT = ("App. II weight with the held-out operating time and ballonet; L_S is the small "
               "difference gross − W_B − P and carries the weight error")
-XII_BJ_COEFFICIENTS = ("BJ coefficients from one C_L line and C_D parabola through six "
-                       "back-calculated trims (scatter ±2.4 %); L_S carries the weight error")
-XII_LOADS = "loads carry the balloon-weight error through L_S"
-XII_IDENTITY = ("calibrated near-identity: the Vee and GAC 1649 coefficients are back-solved from "
-                "these loads (the mean of the shape's two systems at each trim), so the residual "
-                "is only the two systems' spread, R1's rounding to 1 lb")
+XII_BJ_COEFFICIENTS = ("held out: BJ coefficients from a C_L line and C_D parabola through the "
+                       "other three BJ systems' back-calculated trims (their scatter is ±2.4 %; "
+                       "the 5,000-ft and 20,000-ft systems are extrapolated to their own trims); "
+                       "L_S carries the weight error")
+XII_LOADS = ("coefficients held out (fitted to the shape's other system); the loads carry the "
+             "balloon-weight error through L_S")
+XII_IDENTITY = ("held out, but weakly: the Vee and GAC 1649 coefficients come from the shape's "
+                "other Table XII system at the same two trims, so the row tests only that R1 used "
+                "one coefficient curve for both sizes; the residual is R1's rounding to 1 lb")
 
 SEC6_SELECTED_VOLUME = "largest volume the 1/4-in rope serves; R1 chose this balloon"
 SEC6_STRENGTH_LIMIT = "largest volume the rope serves with the calibrated Amgal allowance"

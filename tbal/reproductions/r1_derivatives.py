@@ -27,18 +27,29 @@ __all__ = ["r3_static_derivatives", "r3_trim_coefficients"]
 
 @register("R3", "V")
 def r3_static_derivatives() -> list[Comparison]:
-    """R3 Table V static derivatives as slopes of its sideslip coefficients (ψ = −β, v/V = β)."""
+    """R3 Table V static derivatives as slopes of its sideslip coefficients (ψ = −β, v/V = β).
+
+    Table V prints each slope twice, on the yaw angle ψ and on the lateral velocity
+    v/V = β (``C_v = −C_ψ``; the Table VIII printout lists both, CYPSB/CYVB, CNPSB/CNVB,
+    CLPSB/CLVB).  Each quantity is scored once, on ψ; the lateral-velocity value goes to
+    ``also_published``.
+    """
     lat = r3_lateral_coefficients()
-    pairs = {
-        "CY_psi": -lat.cy_beta, "CY_v": lat.cy_beta, "Cn_psi": -lat.cn_beta, "Cn_v": lat.cn_beta,
-        "Cl_psi": -lat.cl_beta, "Cl_v": lat.cl_beta,
-    }
+    slopes = {"CY": lat.cy_beta, "Cn": lat.cn_beta, "Cl": lat.cl_beta}
     rows = []
-    for col, c in pairs.items():
-        p = published.value("R3", "V", "static", col)
-        # Table V prints the slopes to 3 figures
-        rows.append(Comparison("R3", "V", f"static {col}", p, c, "1/rad", 0.005, basis="arithmetic",
-                               calibration="slope of R3's own sideslip coefficient table (ψ = −β, v/V = β)"))
+    for coef, slope in slopes.items():
+        p = published.value("R3", "V", "static", f"{coef}_psi")
+        p_v = published.value("R3", "V", "static", f"{coef}_v")
+        tol = published.precision("R3", "V", "static", f"{coef}_psi")  # half a unit, last printed digit
+        rows.append(Comparison("R3", "V", f"static {coef}_psi", p, -slope, "1/rad", tol, basis="arithmetic",
+                               calibration="slope of R3's own sideslip coefficient table (ψ = −β, v/V = β)",
+                               explanation=(f"the chord of Table V's own sideslip coefficients at ±20° gives "
+                                            f"{-slope:.4g}/rad; R3's {p:g} is {100 * (p / -slope - 1):.2f} % away, "
+                                            "most likely a slope read from unrounded values or a tangent at "
+                                            "β = 0 rather than the chord"
+                                            if abs(p / -slope - 1) > tol else ""),
+                               also_published=f"Table V also prints it as {coef}_v = {p_v:+g}/rad "
+                                              "(the slope on v/V = β = −ψ)"))
     return rows
 
 
@@ -52,7 +63,8 @@ def r3_trim_coefficients() -> list[Comparison]:
     rows = []
     for col, (c, unit) in pairs.items():
         p = published.value("R3", "IX", "input", col)
-        rows.append(Comparison("R3", "IV", f"Table IV at the run-3 trim: printout input {col}", p, c, unit, 0.01,
+        tol = published.precision("R3", "IX", "input", col)  # half a unit in the printout's last digit
+        rows.append(Comparison("R3", "IV", f"Table IV at the run-3 trim: printout input {col}", p, c, unit, tol,
                                # CDTDB = k C_L C_Lq uses tbal's induced-drag relation: a model, not arithmetic
                                basis="independent" if col == "CDTDB" else "arithmetic",
                                calibration="" if col == "CDTDB" else

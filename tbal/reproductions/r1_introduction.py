@@ -5,7 +5,7 @@ equations and the wind profile from R1's printed fit.  Each row asserts half a
 unit in the last printed digit (:func:`tbal.published.precision`).  Table VI
 repeats Table I's density ratios and the wind table's airspeeds; those are
 scored once, in Table I and the wind table, with Table VI's print in
-``also_published``.
+``also_published`` (and Table XIII's 5,000-ft operational wind in ft/s).
 """
 
 from __future__ import annotations
@@ -44,11 +44,22 @@ def _also_in_vi(row: str, column: str) -> str:
     return ""
 
 
+def _also_in_xiii(row: str, column: str) -> str:
+    """Table XIII's print of the operational wind at its cable top (5,000 ft), in ft/s."""
+    top = published.value("R1", "XIII", "inputs", "top_altitude_ft")
+    text = _printed("XIII", "0", "wind_fps")
+    if column != "operational" or text is None or float(row) != top:
+        return ""
+    return f"Table XIII prints {text} ft/s"
+
+
 def _row(table: str, r, computed: float, unit: str, explanation: str) -> Comparison:
     tol = published.precision("R1", table, r.row, r.column)
     c = Comparison("R1", table, f"{r.row} ft {r.column}", r.value, computed, unit, tol)
     expl = explanation if c.rel_error > tol else ""
     also = _also_in_vi(r.row, r.column) if table in ("I", "wind") else ""
+    if table == "wind":
+        also = "; ".join(x for x in (also, _also_in_xiii(r.row, r.column)) if x)
     return Comparison("R1", table, c.item, r.value, computed, unit, tol, expl, also_published=also)
 
 

@@ -7,8 +7,10 @@ What each row proves (``basis``):
 * balloon weights (Tables VII, XII) and net static lift: ``held-out``: the
   operating time, BJ pressurisation and eq. 17 reading are refitted without the
   balloon scored (:func:`tbal.diagnostics.r1_sizing.held_out_weight_fit`);
-* Table XII lift, drag, total lift, tension and NOLARO tether: ``calibrated`` on
-  the lift and drag coefficients back-solved from these very loads;
+* Table XII lift, drag, total lift, tension and NOLARO tether: ``held-out``: the
+  lift and drag coefficients are refitted without the system scored, from the
+  other Table XII systems of its shape (:func:`tbal.diagnostics.r1_sizing.held_out_loads`;
+  a shape with one system only would stay ``calibrated``);
 * Table XII Amgal tethers: ``held-out`` on the Amgal shortfall fitted to the
   other Amgal selections (:func:`tbal.diagnostics.r1_sizing.amgal_shortfalls`);
 * §VI: ``held-out`` (nothing was fitted to §VI), except the 1/4-in rope's
@@ -26,8 +28,9 @@ import numpy as np
 import pandas as pd
 
 from .. import published, shapes, sizing, weights
-from ..diagnostics.r1_sizing import (WEIGHT_KEY, amgal_shortfalls, held_out_weight_fit,
-                                     published_weights, weight_calibration)
+from ..diagnostics.r1_sizing import (WEIGHT_KEY, amgal_shortfalls, coefficient_folds,
+                                     held_out_loads, held_out_weight_fit, published_weights,
+                                     weight_calibration)
 from ..explanations import r1_sizing as why
 from ..r1_inputs import TABLE_II_FIELDS, design_payload, table_vii_cases, table_xii_cases
 from ..comparison import Comparison, register
@@ -167,11 +170,40 @@ _XII_WEIGHT = ("balloon_weight_lb", "net_static_lift_lb")
 _XII_INDEPENDENT = ("helium_volume_ft3", "gross_static_lift_lb")
 
 
-def _xii_row(r, comp: pd.DataFrame, tethers: pd.DataFrame) -> Comparison:
+def _printed(table: str, row: str, column: str) -> str | None:
+    df = published.table("R1", table)
+    sel = df[(df["row"] == row) & (df["column"] == column)]
+    return None if sel.empty else str(sel["value_text"].iloc[0])
+
+
+def _also_cable(system: str, column: str) -> str:
+    """The Table XIII/XIV prints of a Table XII operational tension or NOLARO diameter."""
+    if column == "tension_operational_lb":
+        top = f"{system}@{table_xii_cases().loc[system, 'altitude_ft']:.0f}"
+        prints = [f"Table {t} prints {txt}" for t, row in (("XIII", "0"), ("XIV", top))
+                  if (txt := _printed(t, row, "tension_lb")) is not None
+                  and (t == "XIV" or system == _XIII_SYSTEM)]
+        return "; ".join(prints)
+    if column == "tether_od_in" and (txt := _printed("XIV", system, "diameter_ft")) is not None:
+        return f"Table XIV prints {txt} ft"
+    return ""
+
+
+#: the Table XII system whose operational cable Table XIII prints (5,000 ft, F_Z = its L_N).
+_XIII_SYSTEM = "bj_46k_nolaro"
+
+
+def _xii_row(r, comp: pd.DataFrame, tethers: pd.DataFrame,
+             loads: dict[str, dict[str, float]]) -> Comparison:
     system, column = r.row, r.column
     bj = system.startswith("bj")
     c = float(comp.loc[system, column])
-    kw: dict = {"basis": "calibrated", "calibration": why.CAL_COEFFICIENTS}
+    held = bool(coefficient_folds(system)) and bool(comp.loc[system, "held_out_weight"])
+    kw: dict = {"basis": "held-out" if held else "calibrated", "calibration": why.CAL_COEFFICIENTS}
+    if column in loads[system]:
+        c = loads[system][column]
+    if also := _also_cable(system, column):
+        kw["also"] = also
     if column in _XII_INDEPENDENT:
         kw = {}
         expl = why.XII_GROSS if column == "gross_static_lift_lb" else why.XII_GEOMETRY
@@ -206,7 +238,11 @@ def table_xii() -> list[Comparison]:
     """R1 Table XII: every computed column of the eight balloon/cable systems."""
     comp = table_xii_systems()
     tethers = held_out_tethers()
-    return [_xii_row(r, comp, tethers) for r in published.table("R1", "XII").itertuples()
+    cases = table_xii_cases()
+    loads = {k: held_out_loads(k, c.volume_ft3, c.altitude_ft,
+                               float(comp.loc[k, "net_static_lift_lb"]), c.tether_kind)
+             for k, c in cases.iterrows()}
+    return [_xii_row(r, comp, tethers, loads) for r in published.table("R1", "XII").itertuples()
             if r.column not in _XII_INPUTS]
 
 
