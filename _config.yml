@@ -25,6 +25,10 @@ parse:
     - deflist
 
 html:
+  # The repository, "open issue" and "edit this page" buttons are turned on by
+  # tbal.booktools.sphinxext when the build knows the repository's address
+  # (TBAL_REPOSITORY_URL, or the GITHUB_* variables of a GitHub Actions run, as in
+  # .github/workflows/pages.yml); the download button gives the executed notebook.
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false

@@ -238,7 +238,8 @@ def system(
         issues.append(f"no {kind} tether reaches the required {req:,.0f} lb breaking strength")
         w_t = np.inf
     else:
-        tether = tethers.nolaro(req) if kind == "nolaro" else tethers.amgal(float(strength))
+        tether = (tethers.nolaro(req, rule="auto") if kind == "nolaro"
+                  else tethers.amgal(float(strength)))
         w_t = float(wt) * h
         if tether.breaking_strength_lb < req * (1.0 - 1e-9):
             issues.append(
@@ -254,7 +255,12 @@ def system(
     if solve_cable and tether is not None and ln_o > 0.0 and h > 0.0:  # no cable at 0 ft
         sol = cable.solve(tether, h, ln_o, float(oper.drag_lb), safety_factor=sf)
         issues.extend(f"operational cable: {r}" for r in sol.reasons)
-    notes = tuple(dict.fromkeys(surv.extrapolation + oper.extrapolation + wb.extrapolation))
+    notes = surv.extrapolation + oper.extrapolation + wb.extrapolation
+    if tether is not None and kind == "nolaro" and tethers.nolaro_rule_for(req) != "r1":
+        lo, hi = tethers.NOLARO_R1_RANGE_LB
+        notes += (f"the {req:,.0f} lb NOLARO tether lies outside R1 Table IX "
+                  f"({lo:,.0f}–{hi:,.0f} lb): built from the Table IX construction relations",)
+    notes = tuple(dict.fromkeys(notes))
     return SystemSummary(
         shape=s.name, tether_kind=kind, volume_ft3=vol, helium_volume_ft3=he_vol,
         altitude_ft=h, payload_lb=pay, gross_static_lift_lb=gross, balloon_weight_lb=w_b,

@@ -16,12 +16,15 @@ R3's flight-test log (Table VI) is read by :func:`flight_test_log` and
 
 from __future__ import annotations
 
+import numpy as np
+
 from .oscillation import (Peaks, amplitude_ratio, damping_ratio_from_amplitude_ratio,
                           damping_ratio_from_log_decrement, fft_peak_frequency, frequency_from_period,
                           log_decrement, peaks, period_from_frequency, successive_amplitude_ratios,
                           zero_crossing_frequency)
 from .sinusoid_fit import DampedSinusoidFit, cycle_period, fit_damped_sinusoid
 from .tethered.cases import flight_test_log, release_tension_ratio
+from .validation import check_array
 
 __all__ = [
     "log_decrement",
@@ -40,4 +43,40 @@ __all__ = [
     "cycle_period",
     "flight_test_log",
     "release_tension_ratio",
+    "exponential_envelope",
 ]
+
+
+def exponential_envelope(t_s: "np.ndarray | list[float]", rate_per_s: float, amplitude: float,
+                         t0_s: float | None = None) -> np.ndarray:
+    """The envelope ``amplitude * exp(rate * (t - t0))`` of a mode growing or decaying at ``rate``.
+
+    Used to set the growth (or decay) of a linear root beside a simulated or measured history.
+
+    Parameters
+    ----------
+    t_s : array_like
+        Times, s.
+    rate_per_s : float
+        Real part of the root, 1/s (positive: growing).
+    amplitude : float
+        Envelope at ``t0_s``, in the units of the history (> 0).
+    t0_s : float, optional
+        Time at which the envelope equals ``amplitude``, s; default the first of ``t_s``.
+
+    Returns
+    -------
+    ndarray
+        Envelope at each time, units of ``amplitude``.
+    """
+    t = check_array(t_s, "t_s", unit="s").reshape(-1)
+    if t.size == 0:
+        raise ValueError("t_s must hold at least one time, s")
+    rate = float(check_array(rate_per_s, "rate_per_s", unit="1/s"))
+    amp = float(check_array(amplitude, "amplitude", 0.0, np.inf, lo_open=True))
+    t0 = float(t[0]) if t0_s is None else float(check_array(t0_s, "t0_s", unit="s"))
+    expo = rate * (t - t0)
+    if np.any(expo > 700.0):
+        raise ValueError("rate_per_s * (t_s - t0_s) must stay below 700 (exp overflows); "
+                         f"got up to {float(expo.max()):.3g}")
+    return amp * np.exp(expo)

@@ -25,7 +25,7 @@ from typing import Any
 
 import pandas as pd
 
-from . import published
+from . import published, tethers
 from .tethers import Tether
 
 __all__ = [
@@ -271,40 +271,67 @@ class CableCase:
     drag_lb: float
 
 
-@lru_cache(maxsize=1)
-def table_xiii_case() -> CableCase:
-    """The R1 Table XIII cable case (NOLARO 3,813 lb under the 10,000-ft BJ).
+_TETHER_SOURCES = ("strength", "printed")
+
+
+def _tether_source(tether: str) -> str:
+    if tether not in _TETHER_SOURCES:
+        raise ValueError(f"tether must be 'strength' (built from the printed breaking strength) "
+                         f"or 'printed' (the printout's diameter and weight); got {tether!r}")
+    return tether
+
+
+@lru_cache(maxsize=2)
+def table_xiii_case(tether: str = "strength") -> CableCase:
+    """The R1 Table XIII cable case (NOLARO 3,813 lb under the 46,000 ft³ BJ at 5,000 ft).
+
+    Parameters
+    ----------
+    tether : {"strength", "printed"}
+        ``"strength"``: the tether built from its printed breaking strength as R1 read
+        Table IX (:func:`tbal.tethers.nolaro`), so that the cable is computed end to end;
+        ``"printed"``: the printout's own diameter and weight per foot.
 
     Returns
     -------
     CableCase
-        Its printed tether, altitude (ft), lift and drag (lb).
+        The tether, altitude (ft), lift and drag (lb).
     """
     inp = published.wide("R1", "XIII").loc["inputs"]
-    t = Tether("NOLARO 3,813 lb", float(inp["breaking_strength_lb"]),
-               float(inp["diameter_ft"]), float(inp["weight_lb_per_ft"]))
+    bs = float(inp["breaking_strength_lb"])
+    if _tether_source(tether) == "strength":
+        t = tethers.nolaro(bs)
+    else:
+        t = Tether(f"NOLARO {bs:,.0f} lb", bs, float(inp["diameter_ft"]),
+                   float(inp["weight_lb_per_ft"]))
     return CableCase(t, float(inp["top_altitude_ft"]), float(inp["lift_lb"]),
                      float(inp["drag_lb"]))
 
 
-def table_xiv_tether(system: str) -> Tether:
-    """The tether of one Table XIV system (its printed breaking strength, diameter and weight).
+def table_xiv_tether(system: str, tether: str = "strength") -> Tether:
+    """The tether of one Table XIV system.
 
     Parameters
     ----------
     system : str
         Row key of Table XII/XIV, e.g. ``"bj_46k_nolaro"``.
+    tether : {"strength", "printed"}
+        ``"strength"``: built from the printed breaking strength (NOLARO as R1 read
+        Table IX, :func:`tbal.tethers.nolaro`; Amgal-Monitor the Table XI size,
+        :func:`tbal.tethers.amgal`); ``"printed"``: Table XIV's diameter and weight.
 
     Returns
     -------
     Tether
-        Breaking strength (lb), diameter (ft), weight (lb/ft) as printed.
+        Breaking strength (lb), diameter (ft), weight (lb/ft).
     """
     r = published.wide("R1", "XIV").loc[system]
-    kind = "NOLARO" if r["tether_nolaro"] == 1 else "Amgal-Monitor AA"
-    return Tether(f"{kind} {r['breaking_strength_lb']:,.0f} lb",
-                  float(r["breaking_strength_lb"]), float(r["diameter_ft"]),
-                  float(r["weight_lb_per_ft"]))
+    nolaro = r["tether_nolaro"] == 1
+    bs = float(r["breaking_strength_lb"])
+    if _tether_source(tether) == "strength":
+        return tethers.nolaro(bs) if nolaro else tethers.amgal(bs)
+    kind = "NOLARO" if nolaro else "Amgal-Monitor AA"
+    return Tether(f"{kind} {bs:,.0f} lb", bs, float(r["diameter_ft"]), float(r["weight_lb_per_ft"]))
 
 
 def table_xiv_systems() -> pd.DataFrame:

@@ -252,7 +252,7 @@ def minimum_static_volume(
     if tether_strength_lb is not None:
         try:
             t = (tethers.amgal(tether_strength_lb) if kind == "amgal"
-                 else tethers.nolaro(tether_strength_lb))
+                 else tethers.nolaro(tether_strength_lb, rule="auto"))
         except ValueError as exc:  # name the caller's argument, not the tether's
             raise ValueError(f"tether_strength_lb: {exc}") from None
         fixed_wt = t.weight_lb_per_ft * h
@@ -376,7 +376,7 @@ def size(
         # the tether is held at a given size: its static weight is the sizing criterion
         reasons = [r for r in reasons if "vertical tether" not in r and "short of SF" not in r]
         fixed = (tethers.amgal(tether_strength_lb) if summ.tether_kind == "amgal"
-                 else tethers.nolaro(tether_strength_lb))
+                 else tethers.nolaro(tether_strength_lb, rule="auto"))
         if fixed.breaking_strength_lb < summ.required_breaking_strength_lb:
             reasons.append(
                 f"the fixed {fixed.breaking_strength_lb:,.0f} lb tether is below SF × survival "

@@ -117,7 +117,9 @@ def sized_tether(tether_kind: str, required_lb: ArrayLike, shortfall: float
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Breaking strength, diameter and weight of the tether sized to a required strength.
 
-    NOLARO: the Table IX rules at exactly the required strength; Amgal-Monitor:
+    NOLARO: at exactly the required strength, as R1 read its Table IX inside the
+    table's range and from the Table IX relations beyond it
+    (:func:`tbal.tethers.nolaro_properties`, ``rule="auto"``); Amgal-Monitor:
     the first listed size (Table XI) whose strength reaches the requirement
     less the allowed shortfall.
 
@@ -139,9 +141,9 @@ def sized_tether(tether_kind: str, required_lb: ArrayLike, shortfall: float
     req = np.asarray(required_lb, dtype=float)
     if tether_kind == "nolaro":
         ok = req <= _nolaro_limit_lb()
-        c = tethers.nolaro_construction(np.where(ok, req, 1.0).ravel())
-        wt = np.where(ok, c["total_lb_per_kft"].to_numpy().reshape(req.shape) / 1000.0, np.inf)
-        dia = np.where(ok, c["diameter_in"].to_numpy().reshape(req.shape) * IN_FT, np.inf)
+        d_in, w_kft = tethers.nolaro_properties(np.where(ok, req, 1.0), rule="auto")
+        wt = np.where(ok, w_kft / 1000.0, np.inf)
+        dia = np.where(ok, d_in * IN_FT, np.inf)
         return np.where(ok, req, np.inf), dia, wt
     sizes = tethers.amgal_sizes()
     bs = sizes["breaking_strength_lb"].to_numpy()

@@ -12,6 +12,15 @@ polyethylene jacket, which makes any breaking strength available:
   gravity and ``K = (π/4) · 12,000 in · ρ_water`` the weight of 1,000 ft of a
   water annulus of unit ``D² − d²`` (in²).
 
+R1's cable program did not build its tethers from these relations: the tethers of its
+Tables XII–XIV lie on straight lines between the *printed* Table IX rows (diameter and
+total weight), and the 3,813 lb tether below the 5,000 lb row lies on the line through
+the 5,000 and 10,000 lb rows, not on the chord to the 2,000 lb row
+(:func:`nolaro_r1_reading`).  :func:`nolaro` offers both: ``rule="r1"`` (R1's reading,
+Table IX's 2,000–100,000 lb), ``rule="construction"`` (the relations, any strength up
+to 200,000 lb), and ``rule="auto"`` (R1's reading inside its range, the relations
+beyond), which the design functions use.
+
 Amgal-Monitor AA wire rope (U.S. Steel) comes in the fourteen sizes of
 Table XI only.
 """
@@ -39,6 +48,12 @@ __all__ = [
     "nolaro_construction",
     "nolaro_bundle_diameter_in",
     "nolaro_weight_lb_per_kft",
+    "NOLARO_RULES",
+    "NOLARO_R1_RANGE_LB",
+    "NOLARO_R1_FIRST_ROW_LB",
+    "nolaro_r1_reading",
+    "nolaro_rule_for",
+    "nolaro_properties",
     "nolaro",
     "nolaro_elongation",
     "amgal_sizes",
@@ -59,6 +74,20 @@ _BSN_0 = 340.0
 _BSN_SLOPE = 0.0011
 # the trend reaches zero at 309,000 lb; stay well inside the tabulated range
 _NOLARO_MAX_LB = 200_000.0
+
+#: how :func:`nolaro` builds a tether: R1's reading of Table IX, the construction
+#: relations, or R1's reading inside its range and the relations beyond.
+NOLARO_RULES: tuple[str, ...] = ("r1", "construction", "auto")
+#: breaking strengths (lb) over which R1's reading of Table IX is defined: Table IX's rows.
+NOLARO_R1_RANGE_LB: tuple[float, float] = (2_000.0, 100_000.0)
+#: the first Table IX row R1's program read from (lb); below it, its first line continued.
+NOLARO_R1_FIRST_ROW_LB: float = 5_000.0
+# R1 Table IX as printed, from the 5,000 lb row up: breaking strength (lb), outside
+# diameter (in), total weight (lb/1,000 ft).  R1's program interpolated in these rows.
+_IX_BS = np.array([NOLARO_R1_FIRST_ROW_LB, 1e4, 2e4, 3e4, 4e4, 5e4, 6e4, 7e4, 8e4, 9e4, 1e5])
+_IX_D_IN = np.array([0.35, 0.47, 0.64, 0.78, 0.90, 1.02, 1.13, 1.24, 1.34, 1.45, 1.56])
+_IX_W_KFT = np.array([39.9, 72.6, 134.8, 200.9, 268.0, 344.0, 424.0, 507.0, 596.0, 698.0,
+                      809.0])
 
 # R1 Table X: load as a fraction of breaking strength -> elongation (fraction).
 _ELONG_LOAD = np.array([0.0, 0.10, 0.20, 0.30, 0.50, 0.70])
@@ -253,36 +282,162 @@ def nolaro_construction(
     )
 
 
+def nolaro_r1_reading(breaking_strength_lb: ArrayLike) -> tuple[float | np.ndarray,
+                                                                 float | np.ndarray]:
+    """Outside diameter and weight of a NOLARO tether as R1's cable program read Table IX.
+
+    Straight lines between the printed Table IX rows from 5,000 lb up; below 5,000 lb,
+    the line through the 5,000 and 10,000 lb rows continued (the 3,813 lb tether of R1
+    Tables XIII and XIV lies on it to 0.01 % in diameter, and 3 % off the chord to the
+    2,000 lb row).
+
+    Parameters
+    ----------
+    breaking_strength_lb : float or array_like
+        Breaking strength, lb, in [2,000, 100,000] (:data:`NOLARO_R1_RANGE_LB`).
+
+    Returns
+    -------
+    diameter_in : float or ndarray
+        Outside diameter, in.
+    weight_lb_per_kft : float or ndarray
+        Weight per 1,000 ft, lb.
+    """
+    lo, hi = NOLARO_R1_RANGE_LB
+    bs = check_array(breaking_strength_lb, "breaking_strength_lb", lo, hi, unit="lb")
+    d = np.interp(bs, _IX_BS, _IX_D_IN)
+    w = np.interp(bs, _IX_BS, _IX_W_KFT)
+    below = bs < _IX_BS[0]
+    frac = (bs - _IX_BS[0]) / (_IX_BS[1] - _IX_BS[0])
+    d = np.where(below, _IX_D_IN[0] + frac * (_IX_D_IN[1] - _IX_D_IN[0]), d)
+    w = np.where(below, _IX_W_KFT[0] + frac * (_IX_W_KFT[1] - _IX_W_KFT[0]), w)
+    return scalar_or_array(d, breaking_strength_lb), scalar_or_array(w, breaking_strength_lb)
+
+
+def _rule_checked(rule: str) -> str:
+    if rule not in NOLARO_RULES:
+        raise ValueError(f"rule must be one of {', '.join(map(repr, NOLARO_RULES))}; got {rule!r}")
+    return rule
+
+
+def nolaro_rule_for(breaking_strength_lb: ArrayLike) -> str | np.ndarray:
+    """The rule ``rule="auto"`` applies: ``"r1"`` inside Table IX's range, else ``"construction"``.
+
+    Parameters
+    ----------
+    breaking_strength_lb : float or array_like
+        Breaking strength, lb, in (0, 200,000].
+
+    Returns
+    -------
+    str or ndarray of str
+    """
+    bs = check_array(breaking_strength_lb, "breaking_strength_lb", 0.0, _NOLARO_MAX_LB,
+                     lo_open=True, unit="lb")
+    lo, hi = NOLARO_R1_RANGE_LB
+    out = np.where((bs >= lo) & (bs <= hi), "r1", "construction")
+    return str(out) if np.ndim(out) == 0 else out
+
+
+def nolaro_properties(breaking_strength_lb: ArrayLike, rule: str = "auto"
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """Outside diameter and weight of NOLARO tethers, vectorized, by a :data:`NOLARO_RULES` rule.
+
+    Parameters
+    ----------
+    breaking_strength_lb : array_like
+        Breaking strengths, lb: in [2,000, 100,000] for ``rule="r1"``, in
+        (0, 200,000] otherwise.
+    rule : {"auto", "r1", "construction"}
+        ``"r1"``: :func:`nolaro_r1_reading`; ``"construction"``: the Table IX
+        relations with a 0.040 in polyethylene jacket; ``"auto"``: R1's reading
+        inside its range, the relations beyond (:func:`nolaro_rule_for`).
+
+    Returns
+    -------
+    diameter_in : ndarray
+        Outside diameter, in.
+    weight_lb_per_kft : ndarray
+        Weight per 1,000 ft, lb.
+    """
+    rule = _rule_checked(rule)
+    if rule == "r1":
+        d, w = nolaro_r1_reading(np.asarray(breaking_strength_lb, dtype=float))
+        return np.asarray(d, dtype=float), np.asarray(w, dtype=float)
+    bs = np.asarray(check_array(breaking_strength_lb, "breaking_strength_lb", 0.0, _NOLARO_MAX_LB,
+                                lo_open=True, unit="lb"), dtype=float)
+    c = nolaro_construction(bs.ravel())
+    d = c["diameter_in"].to_numpy().reshape(bs.shape)
+    w = c["total_lb_per_kft"].to_numpy().reshape(bs.shape)
+    if rule == "auto":
+        lo, hi = NOLARO_R1_RANGE_LB
+        inside = (bs >= lo) & (bs <= hi)
+        d_r1, w_r1 = nolaro_r1_reading(np.clip(bs, lo, hi))
+        d = np.where(inside, d_r1, d)
+        w = np.where(inside, w_r1, w)
+    return d, w
+
+
 def nolaro(
     breaking_strength_lb: float,
     jacket_in: float = 0.040,
     jacket_specific_gravity: float = 0.92,
+    rule: str = "r1",
 ) -> Tether:
-    """A NOLARO tether of any breaking strength, built as R1 Table IX.
+    """A NOLARO tether of a given breaking strength, as R1 used it or as Table IX builds it.
 
     Parameters
     ----------
     breaking_strength_lb : float
-        Breaking strength, lb, in (0, 200,000].
+        Breaking strength, lb: in [2,000, 100,000] for ``rule="r1"`` (Table IX's
+        rows), in (0, 200,000] otherwise.
     jacket_in : float
-        Jacket wall thickness, in (> 0).
+        Jacket wall thickness, in (> 0); ``rule="construction"`` only.
     jacket_specific_gravity : float
-        Jacket specific gravity (> 0): 0.92 polyethylene, 1.25 PVC.
+        Jacket specific gravity (> 0): 0.92 polyethylene, 1.25 PVC;
+        ``rule="construction"`` only.
+    rule : {"r1", "construction", "auto"}
+        ``"r1"`` (default): R1's reading of its Table IX (:func:`nolaro_r1_reading`),
+        which reproduces the tethers of R1 Tables XII–XIV; ``"construction"``: the
+        yarn-and-jacket relations of Table IX; ``"auto"``: R1's reading inside its
+        range, the relations beyond.
 
     Returns
     -------
     Tether
-        Diameter in ft and weight in lb/ft of the construction.
+        Diameter in ft and weight in lb/ft.
+
+    Raises
+    ------
+    ValueError
+        For a strength outside the rule's range, an unknown rule, or a jacket given
+        with a rule that does not use it.
     """
+    rule = _rule_checked(rule)
     bs = check_range(breaking_strength_lb, "breaking_strength_lb", 0.0, _NOLARO_MAX_LB, "lb")
     if bs <= 0.0:
         raise ValueError(f"breaking_strength_lb must be in (0, {_NOLARO_MAX_LB:g}] lb, got {bs!r}")
-    row = nolaro_construction(bs, jacket_in, jacket_specific_gravity).iloc[0]
+    if rule == "auto":
+        rule = str(nolaro_rule_for(bs))
+    if rule == "r1":
+        if jacket_in != 0.040 or jacket_specific_gravity != 0.92:
+            raise ValueError("jacket_in and jacket_specific_gravity apply to rule='construction' "
+                             "only: R1's reading of Table IX is for its 0.040 in polyethylene "
+                             "jacket")
+        lo, hi = NOLARO_R1_RANGE_LB
+        if not lo <= bs <= hi:
+            raise ValueError(f"breaking_strength_lb must lie in [{lo:,.0f}, {hi:,.0f}] lb for "
+                             f"rule='r1' (R1 Table IX's rows); got {bs:,.0f} lb; use "
+                             "rule='construction' or 'auto' beyond it")
+        d_in, w_kft = nolaro_r1_reading(bs)
+    else:
+        row = nolaro_construction(bs, jacket_in, jacket_specific_gravity).iloc[0]
+        d_in, w_kft = float(row["diameter_in"]), float(row["total_lb_per_kft"])
     return Tether(
         name=f"NOLARO {bs:,.0f} lb",
         breaking_strength_lb=bs,
-        diameter_ft=float(row["diameter_in"]) * IN_FT,
-        weight_lb_per_ft=float(row["total_lb_per_kft"]) / 1000.0,
+        diameter_ft=float(d_in) * IN_FT,
+        weight_lb_per_ft=float(w_kft) / 1000.0,
     )
 
 

@@ -33,6 +33,7 @@ import pandas as pd
 from numpy.typing import ArrayLike
 
 from . import aero, atmosphere
+from .hull_loads import HELIUM_HEAD_FACTOR, RATED_FLOW_FT3_MIN
 from .shapes import PRESSURIZATION, BalloonShape
 from .shapes import get as get_shape
 from .units import G0_FPS2
@@ -53,10 +54,6 @@ OPERATING_TIME_HR: float = 240.0
 HELIUM_PURITY: float = 0.97
 #: minimum internal pressure, lb/ft² (1/4 in. of water, R1 App. II §3b).
 _P_MIN = 1.30
-#: helium-to-air weight-density difference factor of R1 (0.862 ρ g).
-_HE = 0.862
-#: blower rating of the empirical blower, battery and valve relations, ft³/min.
-_Q_RATED = 4000.0
 #: minimum blower / exit valve flow, ft³/min (R1 eq. 41).
 _Q_MIN = 2000.0
 #: ascent and descent rate, ft/min (R1 eq. 41).
@@ -354,7 +351,7 @@ def balloon_weight(
     sigma = np.asarray(atmosphere.density_ratio(h), dtype=float)
     q = np.asarray(aero.dynamic_pressure(h, v_kn), dtype=float)
     d = np.asarray(g.max_diameter_ft)
-    b = _HE * rho * G0_FPS2  # helium-air weight-density difference, lb/ft³
+    b = HELIUM_HEAD_FACTOR * rho * G0_FPS2  # helium-air weight-density difference, lb/ft³
 
     # stresses at the equator (eqs 23-26)
     p_i = np.maximum(1.15 * q, _P_MIN)
@@ -393,10 +390,10 @@ def balloon_weight(
     if press == "none":
         wblo = wchk = zero
     else:
-        wblo = flow / _Q_RATED * (1.442 * p_i / sigma + 17.8)
+        wblo = flow / RATED_FLOW_FT3_MIN * (1.442 * p_i / sigma + 17.8)
         wchk = 0.5 * wblo
     if press == "blower":
-        k = 192.2 * p_i / (s.k_bat * _Q_RATED)
+        k = 192.2 * p_i / (s.k_bat * RATED_FLOW_FT3_MIN)
         wbata = k * v_repl * t_op / 24.0
         wbatd = k * 2.0 * np.asarray(g.ballonet_volume_ft3)
     else:

@@ -16,7 +16,8 @@ from pathlib import Path
 FLAT = (
     "units", "atmosphere", "wind", "tethers", "cable", "cable_environment", "cable_results",
     "cable_difference", "cable_catenary", "cable_links", "shapes", "weights", "aero", "sizing",
-    "sizing_rules", "balloon_systems", "mass", "added_mass", "hull", "body", "mass_steps",
+    "sizing_rules", "balloon_systems", "mass", "added_mass", "hull", "body", "outlines", "mass_steps",
+    "mass_sweep", "hull_loads",
     "derivatives", "tail_derivatives", "langley", "tethered", "tethered.simulation", "oscillation",
     "sinusoid_fit", "flighttest",
     "highalt",
@@ -25,8 +26,8 @@ FLAT = (
 MODULES = (
     "added_mass", "aero", "atmosphere", "balloon_systems", "body", "booktools", "cable",
     "cable_catenary", "cable_difference", "cable_environment", "cable_links", "cable_results",
-    "calibrations", "cases", "cli", "comparison", "deck_schemas", "derivatives", "diagnostics", "explanations",
-    "flighttest", "highalt", "hull", "langley", "mass", "mass_steps", "oscillation", "published",
+    "calibrations", "cases", "cli", "comparison", "coverage", "deck_schemas", "derivatives", "diagnostics", "explanations",
+    "flighttest", "highalt", "hull", "hull_loads", "langley", "mass", "mass_steps", "mass_sweep", "oscillation", "outlines", "published",
     "r1_inputs", "sinusoid_fit",
     "reproductions", "scorecard", "shapes", "sizing", "sizing_rules", "tail_derivatives",
     "tethered", "tethers", "units", "validation", "weights", "wind",

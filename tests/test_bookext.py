@@ -42,5 +42,50 @@ def test_setup_registers_the_handler():
             calls.append((event, fn, priority))
 
     meta = sphinxext.setup(App())
-    assert calls == [("html-page-context", sphinxext.dedupe_scripts, 900)]
+    assert calls == [("html-page-context", sphinxext.dedupe_scripts, 900),
+                     ("build-finished", sphinxext.executed_sources, 500),
+                     ("config-inited", sphinxext.repository_buttons, 500)]
     assert meta["parallel_read_safe"] and meta["parallel_write_safe"]
+
+
+def test_download_gives_the_executed_notebook(tmp_path):
+    html, executed = tmp_path / "html", tmp_path / "jupyter_execute"
+    (html / "_sources" / "book").mkdir(parents=True)
+    (executed / "book").mkdir(parents=True)
+    (html / "_sources" / "book" / "ch.ipynb").write_text("stripped")
+    (executed / "book" / "ch.ipynb").write_text("executed")
+    (executed / "book" / "other.ipynb").write_text("not a page")
+
+    class Builder:
+        format = "html"
+
+    class App:
+        outdir = str(html)
+        builder = Builder()
+
+    sphinxext.executed_sources(App(), RuntimeError("failed build"))
+    assert (html / "_sources" / "book" / "ch.ipynb").read_text() == "stripped"
+    sphinxext.executed_sources(App(), None)
+    assert (html / "_sources" / "book" / "ch.ipynb").read_text() == "executed"
+    assert not (html / "_sources" / "book" / "other.ipynb").exists()
+
+
+def test_repository_buttons_only_when_the_repository_is_known(monkeypatch):
+    assert sphinxext.repository_options({}) == {}
+    gh = sphinxext.repository_options({"GITHUB_SERVER_URL": "https://github.com",
+                                       "GITHUB_REPOSITORY": "owner/tbal", "GITHUB_REF_NAME": "main"})
+    assert gh["repository_url"] == "https://github.com/owner/tbal"
+    assert gh["repository_branch"] == "main"
+    assert gh["use_issues_button"] and gh["use_edit_page_button"] and gh["use_repository_button"]
+    own = sphinxext.repository_options({"TBAL_REPOSITORY_URL": "https://example.org/tbal/",
+                                        "GITHUB_REPOSITORY": "owner/tbal"})
+    assert own["repository_url"] == "https://example.org/tbal" and own["repository_branch"] == "main"
+
+    class Config:
+        html_theme_options = {"home_page_in_navbar": True}
+
+    cfg = Config()
+    monkeypatch.setenv("TBAL_REPOSITORY_URL", "https://example.org/tbal")
+    sphinxext.repository_buttons(None, cfg)
+    assert cfg.html_theme_options["home_page_in_navbar"]
+    assert cfg.html_theme_options["repository_url"] == "https://example.org/tbal"

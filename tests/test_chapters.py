@@ -81,3 +81,29 @@ def test_stored_without_outputs(path):
 @pytest.mark.parametrize("path", CHAPTERS, ids=ids)
 def test_last_cell_is_a_scorecard_check(path):
     assert "check(" in _source(_code_cells(path)[-1])
+
+
+REPORT_CHAPTERS = [p for p in CHAPTERS if p.parent.name in ("r1", "r2", "r3", "r4")]
+FINAL = "## Where the computation and the report differ"
+
+
+def _sections(path: Path) -> list[str]:
+    cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+    heads = []
+    for cell in cells:
+        if cell["cell_type"] != "markdown":
+            continue
+        heads += [ln.strip() for ln in _source(cell).splitlines() if ln.startswith("## ")]
+    return heads
+
+
+@pytest.mark.parametrize("path", REPORT_CHAPTERS,
+                         ids=[str(p.relative_to(ROOT / "book")) for p in REPORT_CHAPTERS])
+def test_chapter_teaches_before_it_audits(path):
+    """Overview first, a summary, and the differences last (DESIGN.md, notebooks)."""
+    heads = _sections(path)
+    assert heads and heads[0] == "## Overview", f"{path.name}: the first section is {heads[:1]}"
+    assert heads[-1] == FINAL, f"{path.name}: the last section is {heads[-1:]}"
+    assert "## Summary" in heads, f"{path.name} has no '## Summary' section"
+    assert heads.index("## Summary") == len(heads) - 2, (
+        f"{path.name}: the summary comes just before the differences")

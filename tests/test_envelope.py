@@ -104,7 +104,7 @@ def test_cable_on_weak_tether_flagged(capsys):
     assert code == 0 and "False" in out and "exceeds" in err
     code, _, err = _cli(capsys, *argv, "--strict")
     assert code == 1 and "WARNING" in err
-    sol = cable.solve(tethers.nolaro(100.0), 5000.0, 1058.0, 352.0)
+    sol = cable.solve(tethers.nolaro(100.0, rule="auto"), 5000.0, 1058.0, 352.0)
     assert not sol.feasible and any("top tension" in r for r in sol.reasons)
 
 
@@ -308,3 +308,15 @@ def test_amgal_shortfall_is_a_failed_check():
                       amgal_shortfall=sizing.R1_AMGAL_SHORTFALL)
     if s.tether.breaking_strength_lb < s.required_breaking_strength_lb:
         assert not s.feasible and any("short of SF" in r for r in s.reasons)
+
+
+def test_tether_beyond_table_ix_is_built_from_the_relations_and_says_so():
+    # a 100 lb payload at 1,000 ft needs a NOLARO far weaker than Table IX's 2,000 lb row
+    s = sizing.size("bj", 1_000.0, 100.0, "nolaro")
+    req = s.system.required_breaking_strength_lb
+    assert req < tethers.NOLARO_R1_RANGE_LB[0]
+    assert any("outside R1 Table IX" in n for n in s.extrapolation)
+    assert s.system.tether == tethers.nolaro(req, rule="construction")
+    inside = sizing.system("bj", 46_000.0, 5_000.0, 1_500.0, "nolaro")
+    assert not any("Table IX" in n for n in inside.extrapolation)
+    assert inside.tether == tethers.nolaro(inside.required_breaking_strength_lb)

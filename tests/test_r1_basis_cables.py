@@ -60,8 +60,13 @@ def test_bases_and_calibrations_declared(rows):
             if r.basis in ("held-out", "calibrated"):
                 assert r.calibration in names, (table, r.item)
     assert {r.basis for r in rows["XIII"]} == {"calibrated", "held-out", "arithmetic"}
-    assert {r.item.split()[-1] for r in rows["XIII"] if r.basis == "calibrated"} == {"wind_fps"}
-    assert {r.basis for r in rows["XIV"]} == {"held-out", "arithmetic"}
+    # calibrated: the wind column (the wind reading's training subset) and the 3,813 lb
+    # tether's weight (the Table IX reading below 5,000 lb was chosen on that tether)
+    assert {r.item.split()[-1] for r in rows["XIII"] if r.basis == "calibrated"} == {
+        "wind_fps", "weight"}
+    assert {r.basis for r in rows["XIV"]} == {"held-out", "calibrated", "arithmetic"}
+    assert [r.item for r in rows["XIV"] if r.basis == "calibrated"] == [
+        "bj_46k_nolaro NOLARO weight_lb_per_ft"]
 
 
 def test_calibration_values_come_from_constants():

@@ -131,3 +131,31 @@ def test_side_by_side_aligns_rows():
     assert_allclose(t[("a", "tbal")], [10.0, 20.0], rtol=0)
     with pytest.raises(ValueError, match="same rows"):
         tables.side_by_side(pub, comp.iloc[:1], "t3")
+
+
+def test_only_r1s_reading_rebuilds_every_printout_tether_within_one_percent():
+    rules = r1_cables.tether_rules()
+    worst = rules.groupby("rule")[["diameter_error_pct", "weight_error_pct"]].apply(
+        lambda f: f.abs().to_numpy().max())
+    assert worst["r1"] < 1.0
+    assert worst["chord"] > 3.0 and worst["construction"] > 2.0
+    bj46 = rules.set_index(["system", "rule"]).loc[("bj_46k_nolaro", "r1")]
+    assert abs(bj46["diameter_error_pct"]) < 0.05 and abs(bj46["weight_error_pct"]) < 0.1
+
+
+def test_the_3813_lb_printout_pair_is_no_construction():
+    d = float(r1_cables.printout_tethers().loc["bj_46k_nolaro", "diameter_in"])
+    lo, hi = r1_cables.construction_weight_range(d)
+    assert 32.11 < lo < hi
+    with pytest.raises(ValueError, match="diameter_in must exceed"):
+        r1_cables.construction_weight_range(0.05)
+    with pytest.raises(ValueError, match="n_yarns"):
+        r1_cables.construction_weight_range(0.3, n_yarns=1)
+
+
+def test_tables_xiii_xiv_end_to_end_against_printed_tethers():
+    err = r1_cables_rows.tether_source_errors()
+    # end to end from the breaking strength: Table XIII within 1 %, Table XIV mostly within 2 %
+    assert err.loc["XIII", "end_to_end_max_pct"].max() < 1.0
+    assert err.loc["XIV", "end_to_end_max_pct"].max() < 2.5
+    assert err.loc[("XIV", "tether_weight_lb"), "printed_tether_max_pct"] < 0.5

@@ -94,13 +94,22 @@ def test_table_xiii_case():
     assert isinstance(c.tether, Tether)
     # R1 Table XIII: 5,000 ft, F_Z = 1,058 lb, F_X = 352 lb
     assert_allclose((c.top_altitude_ft, c.lift_lb, c.drag_lb), (5000.0, 1058.0, 352.0), rtol=0)
-    assert_allclose(c.tether.weight_lb_per_ft, float(inp["weight_lb_per_ft"]), rtol=0)
+    assert_allclose(c.tether.weight_lb_per_ft, float(inp["weight_lb_per_ft"]), rtol=1e-3)
+    printed = r1_inputs.table_xiii_case("printed")
+    assert_allclose(printed.tether.weight_lb_per_ft, float(inp["weight_lb_per_ft"]), rtol=0)
+    assert_allclose(printed.tether.diameter_ft, float(inp["diameter_ft"]), rtol=0)
+    with pytest.raises(ValueError, match="tether must be 'strength'"):
+        r1_inputs.table_xiii_case("table")
 
 
 def test_table_xiv_systems_and_tethers():
     sy = r1_inputs.table_xiv_systems()
     assert len(sy) == 8
     for s in sy.index:
-        t = r1_inputs.table_xiv_tether(s)
+        t = r1_inputs.table_xiv_tether(s, "printed")
         assert_allclose(t.weight_lb_per_ft, sy.loc[s, "weight_lb_per_ft"], rtol=0)
         assert_allclose(t.breaking_strength_lb, sy.loc[s, "breaking_strength_lb"], rtol=0)
+        # built from the strength: within 1 % of the printed tether (R1's reading of Table IX)
+        built = r1_inputs.table_xiv_tether(s)
+        assert_allclose(built.weight_lb_per_ft, sy.loc[s, "weight_lb_per_ft"], rtol=0.01)
+        assert_allclose(built.diameter_ft, sy.loc[s, "diameter_ft"], rtol=0.01)

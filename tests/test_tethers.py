@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from tbal import published, tethers
@@ -59,31 +61,61 @@ def test_jacket_constant_is_water_annulus():
 
 
 @pytest.mark.parametrize(
-    "system, diameter_rtol, weight_rtol",
-    [
-        # R1 Tables XII/XIV chosen tethers; the report's program read them off the
-        # Figs 35/36 curves, up to 2 % (diameter) and 3 % (weight) from the formulas
-        ("bj_46k_nolaro", 0.01, 0.035),
-        ("vee_80k_nolaro", 0.01, 0.005),
-        ("bj_60k_nolaro", 0.025, 0.025),
-        ("gac1649_80k_nolaro", 0.01, 0.005),
-        ("bj_500k_nolaro", 0.005, 0.012),
-    ],
+    "system", ["bj_46k_nolaro", "vee_80k_nolaro", "bj_60k_nolaro", "gac1649_80k_nolaro",
+               "bj_500k_nolaro"],
 )
-def test_nolaro_tables_xii_xiv(system, diameter_rtol, weight_rtol):
+def test_nolaro_reproduces_the_tethers_of_tables_xii_xiv(system):
+    # R1 Table XIV's printed tethers, built from their breaking strengths as R1 read
+    # Table IX: within 1 % in diameter and weight (the 47,814 lb weight is the worst, 0.96 %)
     r = published.wide("R1", "XIV").loc[system]
     t = tethers.nolaro(r.breaking_strength_lb)
-    assert_allclose(t.diameter_ft, r.diameter_ft, rtol=diameter_rtol)
-    assert_allclose(t.weight_lb_per_ft, r.weight_lb_per_ft, rtol=weight_rtol)
+    assert_allclose(t.diameter_ft, r.diameter_ft, rtol=0.0075)
+    assert_allclose(t.weight_lb_per_ft, r.weight_lb_per_ft, rtol=0.0097)
     assert t.breaking_strength_lb == r.breaking_strength_lb
 
 
+def test_r1_reading_below_5000_lb_is_the_first_line_continued():
+    # the 3,813 lb tether of Table XIII: on the 5,000-10,000 lb line, not the 2,000-5,000 chord
+    d, w = tethers.nolaro_r1_reading(3813.0)
+    assert_allclose(d, 0.35 - (5000 - 3813) / 5000 * 0.12, rtol=1e-12)
+    assert_allclose(d * IN_FT, 0.02679, rtol=2e-4)
+    assert_allclose(w / 1000.0, 0.03211, rtol=1e-3)
+
+
+def test_r1_reading_passes_through_the_printed_rows():
+    ix = published.wide("R1", "IX")
+    rows = ix[ix.index.astype(float) >= tethers.NOLARO_R1_FIRST_ROW_LB]
+    d, w = tethers.nolaro_r1_reading(rows.index.astype(float).to_numpy())
+    assert_allclose(d, rows["diameter_in"], rtol=1e-12)
+    assert_allclose(w, rows["total_lb_per_kft"], rtol=1e-12)
+
+
+def test_rules_and_their_ranges():
+    lo, hi = tethers.NOLARO_R1_RANGE_LB
+    for bad in (lo - 1.0, hi + 1.0):
+        with pytest.raises(ValueError, match=r"breaking_strength_lb must lie in \[2,000, 100,000\]"):
+            tethers.nolaro(bad)
+    with pytest.raises(ValueError, match="rule must be one of"):
+        tethers.nolaro(5000.0, rule="nearest")
+    with pytest.raises(ValueError, match="apply to rule='construction' only"):
+        tethers.nolaro(5000.0, jacket_in=0.06)
+    small = tethers.nolaro(1000.0, rule="auto")
+    assert small == tethers.nolaro(1000.0, rule="construction")
+    assert tethers.nolaro(3813.0, rule="auto") == tethers.nolaro(3813.0)
+    assert list(tethers.nolaro_rule_for([1000.0, 3813.0, 150_000.0])) == [
+        "construction", "r1", "construction"]
+    d, w = tethers.nolaro_properties(np.array([1000.0, 3813.0, 150_000.0]))
+    assert d.shape == w.shape == (3,) and np.all(np.diff(d) > 0) and np.all(np.diff(w) > 0)
+    with pytest.raises(ValueError, match="breaking_strength_lb"):
+        tethers.nolaro_properties(np.array([1000.0]), rule="r1")
+
+
 def test_nolaro_pvc_jacket_heavier():
-    pe = tethers.nolaro(10_000.0)
-    pvc = tethers.nolaro(10_000.0, jacket_specific_gravity=1.25)
+    pe = tethers.nolaro(10_000.0, rule="construction")
+    pvc = tethers.nolaro(10_000.0, jacket_specific_gravity=1.25, rule="construction")
     assert pvc.weight_lb_per_ft > pe.weight_lb_per_ft
     assert pvc.diameter_ft == pe.diameter_ft
-    thick = tethers.nolaro(10_000.0, jacket_in=0.06)
+    thick = tethers.nolaro(10_000.0, jacket_in=0.06, rule="construction")
     assert_allclose(thick.diameter_in - pe.diameter_in, 0.04, rtol=1e-9)
 
 
@@ -94,16 +126,17 @@ def test_construction_vectorized():
     assert_allclose(df["yarns"], [2000 / 337.8, 5000 / 334.5, 10000 / 329.0], rtol=1e-9)
 
 
+@pytest.mark.parametrize("rule", tethers.NOLARO_RULES)
 @pytest.mark.parametrize("bad", [0.0, -1.0, 3e5, math.nan])
-def test_nolaro_bad_strength(bad):
+def test_nolaro_bad_strength(bad, rule):
     with pytest.raises(ValueError, match="breaking_strength_lb"):
-        tethers.nolaro(bad)
+        tethers.nolaro(bad, rule=rule)
 
 
 @pytest.mark.parametrize("kw", [{"jacket_in": 0.0}, {"jacket_specific_gravity": -1.0}])
 def test_nolaro_bad_jacket(kw):
     with pytest.raises(ValueError, match=next(iter(kw))):
-        tethers.nolaro(5000.0, **kw)
+        tethers.nolaro(5000.0, rule="construction", **kw)
 
 
 @pytest.mark.parametrize(
@@ -163,3 +196,22 @@ def test_tether_is_frozen():
     t = tethers.nolaro(3813.0)
     with pytest.raises(AttributeError):
         t.diameter_ft = 1.0  # type: ignore[misc]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.floats(min_value=1.0, max_value=199_000.0), st.floats(min_value=1.001, max_value=1.5))
+def test_auto_rule_is_finite_and_grows_with_strength(bs, factor):
+    d1, w1 = tethers.nolaro_properties(np.array([bs, min(bs * factor, 200_000.0)]), rule="auto")
+    assert np.all(np.isfinite(d1)) and np.all(d1 > 0) and np.all(w1 > 0)
+    assert d1[1] >= d1[0] and w1[1] >= w1[0]
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.floats(allow_nan=True, allow_infinity=True), st.sampled_from(tethers.NOLARO_RULES))
+def test_any_strength_gives_a_tether_or_a_valueerror(bs, rule):
+    try:
+        t = tethers.nolaro(bs, rule=rule)
+    except ValueError as exc:
+        assert "breaking_strength_lb" in str(exc)
+    else:
+        assert math.isfinite(t.weight_lb_per_ft) and t.weight_lb_per_ft > 0

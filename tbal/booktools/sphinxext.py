@@ -5,15 +5,32 @@ inline script registered by an extension after the builder starts (as
 sphinx-thebe and sphinx-togglebutton do) is emitted twice in every page, and
 the second copy of sphinx-thebe's ``const THEBE_JS_URL = ...`` is a
 JavaScript ``SyntaxError`` in the reader's console.  Each page's scripts are
-de-duplicated before it is written.  The extension adds nothing else and has
-no options.
+de-duplicated before it is written.
+
+It also makes each chapter's download button give the *executed* notebook: the
+page's source copy (``_sources/<page>.ipynb``, which the book stores without
+outputs) is replaced, once the build has finished, by the notebook myst-nb
+executed for the page (``jupyter_execute/<page>.ipynb`` beside the HTML
+output), so a reader downloads the chapter with every table and figure as built.
+
+Finally it turns on the repository, "open issue" and "edit this page" buttons
+when the build knows where the book's repository lives: ``TBAL_REPOSITORY_URL``
+(and ``TBAL_REPOSITORY_BRANCH``), or, in a GitHub Actions build, the
+``GITHUB_SERVER_URL``/``GITHUB_REPOSITORY``/``GITHUB_REF_NAME`` variables that
+every workflow run sets.  A local build without them shows no such buttons
+rather than links to a guessed address.
 """
 
 from __future__ import annotations
 
+import os
+import shutil
+from pathlib import Path
+from typing import Mapping
 from typing import Any
 
-__all__ = ["dedupe_scripts", "setup"]
+__all__ = ["dedupe_scripts", "executed_sources", "repository_options", "repository_buttons",
+           "setup"]
 
 
 def _key(script: Any) -> tuple:
@@ -55,6 +72,71 @@ def dedupe_scripts(app: Any, pagename: str, templatename: str, context: dict, do
     context["script_files"] = kept
 
 
+def executed_sources(app: Any, exception: Exception | None) -> None:
+    """Replace each notebook page's downloadable source by its executed notebook.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application: ``app.outdir`` is the HTML output folder, and myst-nb
+        writes the executed notebooks to ``jupyter_execute`` beside it.
+    exception : Exception or None
+        The build's exception; nothing is copied after a failed build.
+    """
+    if exception is not None or getattr(app.builder, "format", "") != "html":
+        return
+    outdir = Path(app.outdir)
+    executed = outdir.parent / "jupyter_execute"
+    sources = outdir / "_sources"
+    for notebook in executed.rglob("*.ipynb"):
+        target = sources / notebook.relative_to(executed)
+        if target.is_file():
+            shutil.copyfile(notebook, target)
+
+
+def repository_options(environ: Mapping[str, str]) -> dict[str, Any]:
+    """The theme options that show the repository, issue and edit buttons, if a repository is known.
+
+    Parameters
+    ----------
+    environ : mapping
+        Environment variables: ``TBAL_REPOSITORY_URL`` and ``TBAL_REPOSITORY_BRANCH``,
+        else GitHub Actions' ``GITHUB_SERVER_URL``, ``GITHUB_REPOSITORY`` and
+        ``GITHUB_REF_NAME``.
+
+    Returns
+    -------
+    dict
+        sphinx-book-theme options (empty when no repository is known).
+    """
+    url = environ.get("TBAL_REPOSITORY_URL", "").strip()
+    branch = environ.get("TBAL_REPOSITORY_BRANCH", "").strip()
+    if not url and environ.get("GITHUB_REPOSITORY"):
+        server = environ.get("GITHUB_SERVER_URL", "https://github.com").rstrip("/")
+        url = f"{server}/{environ['GITHUB_REPOSITORY']}"
+        branch = branch or environ.get("GITHUB_REF_NAME", "")
+    if not url:
+        return {}
+    return {"repository_url": url.rstrip("/"), "repository_branch": branch or "main",
+            "path_to_docs": "", "use_repository_button": True, "use_issues_button": True,
+            "use_edit_page_button": True}
+
+
+def repository_buttons(app: Any, config: Any) -> None:
+    """Add :func:`repository_options` from the environment to the theme options.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application (unused).
+    config : sphinx.config.Config
+        The configuration; its ``html_theme_options`` are updated in place.
+    """
+    options = repository_options(os.environ)
+    if options:
+        config.html_theme_options = {**(config.html_theme_options or {}), **options}
+
+
 def setup(app: Any) -> dict:
     """Register the extension with Sphinx.
 
@@ -69,4 +151,6 @@ def setup(app: Any) -> dict:
         Extension metadata (parallel-safe).
     """
     app.connect("html-page-context", dedupe_scripts, priority=900)
+    app.connect("build-finished", executed_sources)
+    app.connect("config-inited", repository_buttons)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -282,8 +282,16 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
         if summary.tether is None and args.breaking_strength_lb is None:
             raise ValueError(f"{case.name}: {'; '.join(summary.issues)}")
     if args.breaking_strength_lb is not None:
-        make = tethers.amgal if args.tether == "amgal" else tethers.nolaro
-        found["tether"] = make(args.breaking_strength_lb)
+        if args.tether == "amgal":
+            found["tether"] = tethers.amgal(args.breaking_strength_lb)
+        else:
+            found["tether"] = tethers.nolaro(args.breaking_strength_lb, rule="auto")
+            if tethers.nolaro_rule_for(args.breaking_strength_lb) != "r1":
+                lo, hi = tethers.NOLARO_R1_RANGE_LB
+                found["extrapolation"] = tuple(found.get("extrapolation", ())) + (
+                    f"--breaking-strength-lb {args.breaking_strength_lb:,.0f} lies outside R1 "
+                    f"Table IX ({lo:,.0f}–{hi:,.0f} lb): NOLARO tether from the construction "
+                    "relations",)
     for name in ("top_altitude_ft", "lift_lb", "drag_lb"):
         if getattr(args, name) is not None:
             found[name] = getattr(args, name)

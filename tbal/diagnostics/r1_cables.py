@@ -7,15 +7,24 @@ rows are in :mod:`tbal.reproductions.r1_cables`.
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
-from .. import published
+from .. import published, tethers
 from ..cable import CableSolution
 from ..cable_catenary import weight_only_tension
 from ..r1_inputs import table_xiv_systems
 
-__all__ = ["END_VALUES", "XIII_COLUMNS", "cable_ends", "printed_ends", "table_xiii_frames",
-           "tension_rule_table"]
+__all__ = ["END_VALUES", "XIII_COLUMNS", "TETHER_RULES", "cable_ends", "printed_ends",
+           "table_xiii_frames", "tension_rule_table", "printout_tethers", "tether_rules",
+           "construction_weight_range"]
+
+#: the ways of building a tether from its strength that :func:`tether_rules` compares.
+TETHER_RULES: dict[str, str] = {
+    "construction": "Table IX relations (yarns, 0.040 in jacket)",
+    "chord": "straight lines between all printed Table IX rows",
+    "r1": "R1's reading: lines from the 5,000 lb row up, continued below",
+}
 
 #: end values of a cable, as :func:`cable_ends` returns them (units in the names).
 END_VALUES: tuple[str, ...] = ("length_ft", "downwind_ft", "bottom_phi_deg", "bottom_angle_deg",
@@ -116,3 +125,87 @@ def tension_rule_table() -> pd.DataFrame:
         rows.append({"system": s, "altitude_ft": h, "published_lb": pub, "top_lb": t_top,
                      "rule_lb": rule, "difference_pct": 100 * (pub / rule - 1)})
     return pd.DataFrame(rows).set_index(["system", "altitude_ft"])
+
+
+def printout_tethers() -> pd.DataFrame:
+    """The NOLARO tethers R1's cable program used: Table XIV's strength, diameter and weight.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index system key; ``breaking_strength_lb`` (lb), ``diameter_in`` (in),
+        ``weight_lb_per_kft`` (lb per 1,000 ft), as printed (Table XIII prints the
+        same 3,813 lb tether as the BJ 46,000 ft³ system).
+    """
+    sy = table_xiv_systems()
+    sy = sy[sy["tether_nolaro"] == 1]
+    return pd.DataFrame({"breaking_strength_lb": sy["breaking_strength_lb"],
+                         "diameter_in": sy["diameter_ft"] * 12.0,
+                         "weight_lb_per_kft": sy["weight_lb_per_ft"] * 1000.0})
+
+
+def tether_rules() -> pd.DataFrame:
+    """Each printout tether rebuilt from its strength by each :data:`TETHER_RULES` rule.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (system, rule): ``system, rule, breaking_strength_lb``,
+        ``diameter_in`` and ``weight_lb_per_kft`` (the rule's), and
+        ``diameter_error_pct``, ``weight_error_pct`` against the printout.
+    """
+    pt = printout_tethers()
+    ix = published.wide("R1", "IX")
+    ix_bs = ix.index.astype(float).to_numpy()
+    bs = pt["breaking_strength_lb"].to_numpy()
+    d_c, w_c = tethers.nolaro_properties(bs, rule="construction")
+    d_r, w_r = tethers.nolaro_properties(bs, rule="r1")
+    built = {
+        "construction": (d_c, w_c),
+        "chord": (np.interp(bs, ix_bs, ix["diameter_in"].to_numpy()),
+                  np.interp(bs, ix_bs, ix["total_lb_per_kft"].to_numpy())),
+        "r1": (d_r, w_r),
+    }
+    frames = []
+    for rule, (d, w) in built.items():
+        frames.append(pd.DataFrame({
+            "system": pt.index, "rule": rule, "breaking_strength_lb": bs,
+            "diameter_in": d, "weight_lb_per_kft": w,
+            "diameter_error_pct": 100.0 * (d / pt["diameter_in"].to_numpy() - 1.0),
+            "weight_error_pct": 100.0 * (w / pt["weight_lb_per_kft"].to_numpy() - 1.0)}))
+    return pd.concat(frames, ignore_index=True)
+
+
+def construction_weight_range(diameter_in: float, jacket_specific_gravity: float = 0.92,
+                              n_yarns: int = 400) -> tuple[float, float]:
+    """Lightest and heaviest Table IX construction of a given outside diameter.
+
+    Every yarn count from one yarn up to a bundle filling the diameter (with the
+    jacket taking the rest of the radius) is tried; the weight is
+    ``1.68 N + K (D² − d²) G`` lb per 1,000 ft.
+
+    Parameters
+    ----------
+    diameter_in : float
+        Outside diameter D, in (> 0.071).
+    jacket_specific_gravity : float
+        Jacket specific gravity G (> 0).
+    n_yarns : int
+        Number of yarn counts tried (≥ 2).
+
+    Returns
+    -------
+    tuple of float
+        Lightest and heaviest weight, lb per 1,000 ft.
+    """
+    if not diameter_in > tethers.NOLARO_YARN_DIAMETER_COEFF_IN:
+        raise ValueError(f"diameter_in must exceed {tethers.NOLARO_YARN_DIAMETER_COEFF_IN} in "
+                         f"(one yarn); got {diameter_in!r}")
+    if not n_yarns >= 2:
+        raise ValueError(f"n_yarns must be at least 2; got {n_yarns!r}")
+    n_max = (diameter_in / tethers.NOLARO_YARN_DIAMETER_COEFF_IN) ** 2
+    n = np.linspace(1.0, n_max, int(n_yarns))
+    d = tethers.nolaro_bundle_diameter_in(n)
+    jacket = np.maximum((diameter_in - d) / 2.0, 1e-12)
+    w = tethers.nolaro_weight_lb_per_kft(n, jacket, jacket_specific_gravity)
+    return float(np.min(w)), float(np.max(w))

@@ -1,12 +1,15 @@
-"""Diagnostics of the R1 §I chapter: standard-atmosphere air data at one altitude."""
+"""Diagnostics of the R1 §I and §II chapters: standard-atmosphere air data at one altitude,
+the Table VI trims against the moment-balance trim law fitted to them."""
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
+from scipy.optimize import minimize_scalar
 
-from .. import atmosphere
+from .. import aero, atmosphere, shapes
 
-__all__ = ["AIR_DATA", "air_data", "differences"]
+__all__ = ["AIR_DATA", "air_data", "differences", "trim_fit_table"]
 
 #: quantities of :func:`air_data`, with their units.
 AIR_DATA: tuple[str, ...] = ("temperature_k", "pressure_lb_ft2", "density_slug_ft3",
@@ -61,3 +64,60 @@ def differences(card: pd.DataFrame) -> pd.DataFrame:
     g["error (%)"] = [f"{lo:.2g}" if f"{lo:.2g}" == f"{hi:.2g}" else f"{lo:.2g}-{hi:.2g}"
                       for lo, hi in zip(g["lo"], g["hi"])]
     return g.rename(columns={"explanation": "why"})[cols]
+
+
+def trim_fit_table(names: tuple[str, ...] = ("bj", "vee")) -> pd.DataFrame:
+    """R1 Table VI trims beside the moment-balance law fitted to them (:func:`tbal.aero.trim_model`).
+
+    The law ``α = (α₀ V_c² + α∞ V²) / (V² + V_c²)`` is a least-squares fit to these
+    very points (the Vee's two with the BJ's ``V_c``), so the residuals measure how
+    well the law describes Table VI, not a prediction of it.
+
+    Parameters
+    ----------
+    names : tuple of str
+        Shapes whose Table VI trims are listed (R1 gives them for the BJ and the Vee).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``shape, altitude_ft, condition, ias_knots, alpha_r1_deg,
+        alpha_law_deg, residual_deg`` (law minus R1), and ``alpha_held_out_deg``:
+        the law refitted (all three constants) without that trim and evaluated at it,
+        for shapes with more than three trims (NaN otherwise).  One row per trim.
+    """
+    frames = []
+    for name in names:
+        pts = aero.trim_points(name)
+        v, a = pts["ias_knots"].to_numpy(), pts["alpha_deg"].to_numpy()
+        law = aero.trim_model(name).model_deg(v)
+        held = np.full(len(v), np.nan)
+        if len(v) > 4:
+            for k in range(len(v)):
+                keep = np.arange(len(v)) != k
+                held[k] = _trim_law_fit(v[keep], a[keep])(v[k])
+        frames.append(pd.DataFrame({
+            "shape": shapes.get(name).title, "altitude_ft": pts["altitude_ft"],
+            "condition": pts["condition"], "ias_knots": v,
+            "alpha_r1_deg": a, "alpha_law_deg": law,
+            "residual_deg": law - a, "alpha_held_out_deg": held}))
+    return pd.concat(frames, ignore_index=True)
+
+
+def _trim_law_columns(v: np.ndarray, v_c: float) -> np.ndarray:
+    c2 = v_c * v_c
+    return np.column_stack([c2 / (v * v + c2), v * v / (v * v + c2)])
+
+
+def _trim_law_fit(v: np.ndarray, a: np.ndarray):
+    """Least-squares ``α = (α₀ V_c² + α∞ V²)/(V² + V_c²)`` through points (as :func:`tbal.aero.trim_model`)."""
+    def sse(v_c: float) -> float:
+        x = _trim_law_columns(v, v_c)
+        return float(np.sum((x @ np.linalg.lstsq(x, a, rcond=None)[0] - a) ** 2))
+
+    grid = np.linspace(5.0, 120.0, 231)
+    j = int(np.argmin([sse(g) for g in grid]))
+    v_c = float(minimize_scalar(sse, bounds=(grid[max(j - 1, 0)], grid[min(j + 1, 230)]),
+                                method="bounded", options={"xatol": 1e-8}).x)
+    coef = np.linalg.lstsq(_trim_law_columns(v, v_c), a, rcond=None)[0]
+    return lambda x: float((_trim_law_columns(np.atleast_1d(np.asarray(x, float)), v_c) @ coef)[0])

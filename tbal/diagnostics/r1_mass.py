@@ -199,6 +199,7 @@ def r3_density_diagnostic() -> pd.DataFrame:
     return df
 
 
+@lru_cache(maxsize=1)
 def table_vii_dynamic_centre_residual() -> pd.DataFrame:
     """Check of R1 Fig. 34's relation on Table VII's own columns.
 

@@ -15,9 +15,11 @@ import pandas as pd
 from .. import published
 from ..tethered import (Equilibrium, LinearModel, TetheredBalloon, equilibrium, nearest_mode,
                         printout_case)
+from ..tethered.coordinates import HullFrame
 
 __all__ = ["printed_modes", "printout_model", "mode_comparison", "polynomial_comparison", "MODE_COLUMNS", "modes_view", "worst_error_pct", "shape_table", "convergence_error_pct",
-           "lowest_modes_table", "published_with_units", "printout_decoding", "case_summary"]
+           "lowest_modes_table", "published_with_units", "printout_decoding", "case_summary",
+           "printout_hull_frame", "hull_frame_check", "outer_link_ratio_error_pct"]
 
 
 def printed_modes(table: str) -> pd.DataFrame:
@@ -357,3 +359,95 @@ def case_summary(system: TetheredBalloon, eq: Equilibrium | None = None) -> pd.S
                       "dynamic pressure at G (lb/ft²)": e.dynamic_pressure_psf,
                       "trim pitch θ₀ (deg)": e.theta_deg,
                       "tension at C (lb)": float(e.tension_lb[-1])})
+
+
+def printout_hull_frame() -> HullFrame:
+    """Where R3's printouts put the confluence point C in the hull's axes.
+
+    Table II's pitch dynamic centre with payload (ft aft of the bow, ft below the
+    centreline) is Table IX's (RJM, RKM) from C, so their difference is C.
+
+    Returns
+    -------
+    HullFrame
+    """
+    t2 = published.wide("R3", "II").loc["with payload"]
+    ix = published.wide("R3", "IX").loc["input"]
+    return HullFrame.from_point((t2["dynamic_centre_pitch_horizontal"], t2["dynamic_centre_pitch_vertical"]),
+                                (ix["RJM"], ix["RKM"]))
+
+
+def hull_frame_check(frame: HullFrame | None = None) -> pd.DataFrame:
+    """The printout points of Tables VIII and IX moved into hull axes, beside Tables I and II.
+
+    Parameters
+    ----------
+    frame : HullFrame, optional
+        Position of C; default :func:`printout_hull_frame`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per point: the printout's ``(aft, below)`` from C, ft; the same point
+        in hull axes (aft of the bow, below the centreline), ft; the report's value
+        where it prints one (Table II, or Table I's 45 ft below the centreline for C);
+        and the difference, ft.
+    """
+    frame = printout_hull_frame() if frame is None else frame
+    t2 = published.wide("R3", "II").loc["with payload"]
+    ix = published.wide("R3", "IX").loc["input"]
+    viii = published.wide("R3", "VIII").loc["input"]
+    t1 = published.table("R3", "I").set_index(["row", "column"])["value"]
+    c_below = float(t1.loc[("bridle confluence point", "below_hull_centerline")])
+    points = {
+        "pitch dynamic centre, with payload (Table IX RJM, RKM; fixes C)":
+            ((ix["RJM"], ix["RKM"]), (t2["dynamic_centre_pitch_horizontal"], t2["dynamic_centre_pitch_vertical"])),
+        "yaw dynamic centre, with payload (Table VIII RJM, RKM)":
+            ((viii["RJM"], viii["RKM"]), (t2["dynamic_centre_yaw_horizontal"], t2["dynamic_centre_yaw_vertical"])),
+        "centre of hull volume (RJA, RKA)": ((viii["RJA"], viii["RKA"]), (np.nan, 0.0)),
+        "confluence point C (Table I: 45 ft below the centreline)": ((0.0, 0.0), (np.nan, c_below)),
+    }
+    rows = {}
+    for name, (pr, rep) in points.items():
+        hull = frame.to_hull((float(pr[0]), float(pr[1])))
+        rows[name] = {"printout aft of C (ft)": float(pr[0]), "printout below C (ft)": float(pr[1]),
+                      "aft of bow (ft)": hull[0], "below centreline (ft)": hull[1],
+                      "report aft of bow (ft)": float(rep[0]), "report below centreline (ft)": float(rep[1]),
+                      "difference aft (ft)": hull[0] - float(rep[0]),
+                      "difference below (ft)": hull[1] - float(rep[1])}
+    out = pd.DataFrame(rows).T
+    out.index.name = "point"
+    return out
+
+
+def outer_link_ratio_error_pct(model: LinearModel, table: str,
+                               modes: Mapping[int, float]) -> float:
+    """Worst error of the ratio of the first to the last link angle in printed modes.
+
+    The printed mode shapes are normalized to the balloon angle, which is small in
+    the tether's string modes; the ratio of two link angles does not depend on it.
+
+    Parameters
+    ----------
+    model : LinearModel
+        The computed model (longitudinal: links ``gamma_r``; lateral: ``sigma_r``).
+    table : str
+        Printout table id (``"IX"`` or ``"VIII"``).
+    modes : mapping
+        Printed mode number -> its natural frequency, rad/s (to find the computed mode).
+
+    Returns
+    -------
+    float
+        Largest ``|computed ratio / printed ratio - 1|`` over the modes, percent.
+    """
+    link = "gamma" if "gamma_1" in model.coordinates else "sigma"
+    n = sum(1 for c in model.coordinates if c.startswith(f"{link}_"))
+    printed = printed_modes(table)
+    worst = 0.0
+    for k, wn in modes.items():
+        c = nearest_mode(model.modes(), float(wn), False)
+        r = printed.loc[f"mode {k}"]
+        ratio = (c[f"{link}_1_magnitude"] / c[f"{link}_{n}_magnitude"]) / (r["link1_magnitude"] / r[f"link{n}_magnitude"])
+        worst = max(worst, abs(float(ratio) - 1.0))
+    return 100.0 * worst

@@ -13,12 +13,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import published
-from ..highalt import LinkedBalloonSystem, Response, gust_case
+from ..highalt import LinkedBalloonSystem, Response, TurningPlatformResponse, gust_case
 from ..units import DEG
 from .r4_highalt import TABLE_2_VECTOR_COLUMNS
 
 __all__ = ["chain_figure", "mode_shapes_figure", "gust_pulses_figure",
-           "platform_response_figure", "torsion_k3_figure", "spin_response_figure"]
+           "platform_response_figure", "turning_platform_figure", "torsion_k3_figure",
+           "spin_response_figure"]
 
 
 def chain_figure(system: LinkedBalloonSystem, tilt=(0.12, 0.35, 0.6)) -> plt.Figure:
@@ -169,6 +170,39 @@ def platform_response_figure(response: Response, bound: float,
     ax2.set_title("platform angle", fontsize=10)
     ax2.set_xlabel("time (s)")
     ax2.legend(fontsize=8, loc="lower left", ncol=3)
+    fig.tight_layout()
+    return fig
+
+
+def turning_platform_figure(turning: TurningPlatformResponse, fixed: Response) -> plt.Figure:
+    """Platform angles in both planes and the tilt of a turning platform (R4 eq. 14).
+
+    Parameters
+    ----------
+    turning : TurningPlatformResponse
+        The response with the gust resolved on the turning platform axes.
+    fixed : Response
+        R4's case: plane 1, gust along the platform's x1 axis, no spin.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.5, 5.2), sharex=True)
+    ax1.plot(turning.t, turning.plane1.q[3] / DEG * 1e3, color="tab:blue",
+             label=r"$\theta_1^{(3)}$ (plane 1)")
+    ax1.plot(turning.t, turning.plane2.q[3] / DEG * 1e3, color="tab:red",
+             label=r"$\theta_2^{(3)}$ (plane 2)")
+    ax2.plot(fixed.t, np.abs(fixed.q[3]) / DEG * 1e3, color="0.6", lw=1.0,
+             label="R4's case: gust along the platform's x1, no spin")
+    ax2.plot(turning.t, turning.tilt / DEG * 1e3, color="k", lw=1.2, label="turning platform")
+    ax1.set_ylabel("platform angle (10$^{-3}$ deg)")
+    ax2.set_ylabel("platform tilt (10$^{-3}$ deg)")
+    ax1.set_title("platform angles along the turning body axes", fontsize=10)
+    ax2.set_title("tilt from the vertical", fontsize=10)
+    ax2.set_xlabel("time (s)")
+    ax1.legend(fontsize=8, loc="lower left", ncol=2)
+    ax2.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     return fig
 

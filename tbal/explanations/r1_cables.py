@@ -24,7 +24,6 @@ __all__ = [
     "ix_reason",
     "XIII_REASON",
     "XIII_WIND_REASON",
-    "XIII_WEIGHT_RELATION",
     "XIII_PLANE",
     "XIII_TOP",
     "XIV_TOP_ANGLE",
@@ -32,6 +31,8 @@ __all__ = [
     "XIV_PROFILE",
     "XIV_BJ60_TENSION",
     "XIV_NOLARO_CURVES",
+    "TABLE_IX_READING",
+    "XIII_TETHER_WEIGHT",
     "TEXT_POSITION_ERROR",
     "TEXT_TENSION_ERROR",
     "TEXT_CD_LENGTH",
@@ -73,6 +74,25 @@ JACKET_CONSTANT: Calibration = declare(Calibration(
               "strand counts) test it as held-out rows; in Table IX it enters rows already held "
               "out for the strength-per-yarn line"),
     module="tbal.tethers.JACKET_WEIGHT_CONSTANT",
+))
+
+#: how R1's cable program read its Table IX below the 5,000 lb row.
+TABLE_IX_READING: Calibration = declare(Calibration(
+    name="R1 Table IX reading",
+    report="R1",
+    value=("straight lines between the printed Table IX rows from 5,000 lb up; below 5,000 lb "
+           "the line through the 5,000 and 10,000 lb rows continued"),
+    inferred_from=("the 3,813 lb tether of the Table XIII printout (0.02679 ft, 0.03211 lb/ft): "
+                   "on the 5,000–10,000 lb line to 0.01 % in diameter and 0.08 % in weight, 3.1 % "
+                   "in diameter off the chord to the 2,000 lb row; R1 says only that its program "
+                   "takes the cable properties as given"),
+    reproduces=("the five NOLARO tethers of Tables XII–XIV from their breaking strengths, and so "
+                "Tables XIII and XIV end to end"),
+    held_out=("the choice below 5,000 lb was made on the 3,813 lb tether (its rows are "
+              "calibrated); the 7,540, 12,700, 16,600 and 47,814 lb tethers fall between printed "
+              "rows, where no choice is involved: held out, worst 0.71 % in diameter and 0.96 % "
+              "in weight"),
+    module="tbal.tethers.nolaro_r1_reading",
 ))
 
 #: R1's cable program wind: the operational fit sampled at whole 1,000-ft points.
@@ -152,7 +172,9 @@ XIII_WIND_REASON = ("the printout's wind at this node lies within {wind_pct:.2f}
                     "reading but not on it to the printed digit: tbal evaluates it at its own node "
                     "altitude (which differs from the printout's by the position gap) and the "
                     "program's interpolation between the 1,000-ft points is not printed")
-XIII_WEIGHT_RELATION = "5,800 ft × the printout's own weight per foot"
+XIII_TETHER_WEIGHT = ("the tether built from 3,813 lb on R1's Table IX line weighs 0.032137 lb/ft; "
+                      "the printout carries 0.03211 (0.08 % less), a reading of the line to four "
+                      "figures")
 XIII_PLANE = "a wind of one direction keeps the cable in its plane: θ = 180° at every node"
 XIII_TOP = {
     "x_ft": "the printout's origin is the balloon end of the cable",
@@ -169,9 +191,10 @@ XIV_PROFILE = ("Table XIV prints five altitudes of each profile only; its step a
 XIV_BJ60_TENSION = ("with normal drag only T = T_top − w Δh: 2,287 − 0.056 × Δh gives "
                     "2,007 and 1,727 lb, the printout 2,036 and 1,761 — its tensions imply "
                     "a top tension about 27 lb above Table XII's 2,287 lb")
-XIV_NOLARO_CURVES = ("the report's tethers follow its Figs 35/36 curves, up to 3 % (weight) from "
-                     "the Table IX formulas (their diameters, up to 2 % off, are scored with "
-                     "Table XII's tether O.D.)")
+XIV_NOLARO_CURVES = ("R1 read its tethers off straight lines between the rounded Table IX rows; "
+                     "the printed weights scatter about those lines by up to 1 % (most at "
+                     "47,814 lb, whose diameter is on its line to 0.01 %), as a reading of the "
+                     "plotted curve of Figure 35 rather than of the table would")
 TEXT_POSITION_ERROR = ("R1's figure is a bound from its own test case; the scheme as printed is "
                        "first order and 50x more accurate here (0.07 % against the converged "
                        "solution in the operational wind)")

@@ -14,6 +14,7 @@ from ..calibrations import Calibration, declare
 
 __all__ = [
     "longitudinal_allowance",
+    "structure_cg_interpolation",
     "mass_reason",
     "longitudinal_reason",
     "table_vii",
@@ -49,6 +50,26 @@ def longitudinal_allowance(allowance: float) -> Calibration:
         held_out=("none: the choice (with or without the stated +50 %) was made on all twelve "
                   "rows, which are the only printed longitudinal masses of R1"),
         module="tbal.diagnostics.r1_mass_cases.TABLE_VII_ALLOWANCE",
+    ))
+
+
+def structure_cg_interpolation() -> Calibration:
+    """Declare the structure centre of gravity of the R1 Figs 25-30 curves.
+
+    Returns
+    -------
+    Calibration
+        The declared calibration ``R1 structure CG against volume``.
+    """
+    return declare(Calibration(
+        name="R1 structure CG against volume",
+        report="R1",
+        value="fraction of the hull length aft of the bow and below the axis, straight lines in ln(volume) per shape",
+        inferred_from="the structure centres of gravity printed in Table VII (twelve balloons)",
+        reproduces=("only the curves of the Figs 25-30 redrawings between the Table VII balloons; "
+                    "no scorecard row depends on it (the Table VII rows take their own printed CG)"),
+        held_out="none: the curves are drawn, not scored",
+        module="tbal.diagnostics.r1_mass_figures.cg_fraction_fit",
     ))
 
 

@@ -126,7 +126,8 @@ XII_AMGAL_SIZE = ("Amgal size chosen with the held-out allowance ({shortfall:.1%
 XII_AMGAL_BJ = ("held out, the other two selections allow only {shortfall:.1%} shortfall and "
                 "the next larger rope is chosen; R1 §VI kept the 1/4-in rope for the largest "
                 "balloon it could serve, 4 % short with tbal's tension")
-XII_NOLARO_DIAMETER = "NOLARO diameter from the Table IX construction at the computed strength"
+XII_NOLARO_DIAMETER = ("NOLARO diameter as R1 read Table IX (tbal.tethers.nolaro_r1_reading) at the "
+                       "computed strength, 2 × the computed survival tension")
 XII_WEIGHT = ("App. II weight with the held-out operating time and ballonet; L_S is the small "
               "difference gross − W_B − P and carries the weight error")
 XII_BJ_COEFFICIENTS = ("held out: BJ coefficients from a C_L line and C_D parabola through the "

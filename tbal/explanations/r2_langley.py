@@ -6,7 +6,15 @@ row-building code.
 
 from __future__ import annotations
 
+from ..calibrations import Calibration, declare
+
 __all__ = [
+    "TABLE_IV_FIT",
+    "STRUCTURE_SPLIT",
+    "STRUCTURE_FIT",
+    "STRUCTURE_ROLL",
+    "STRUCTURE_PITCH",
+    "table_iv_explanation",
     "BUOYANCY_TEMPERATURE",
     "ANALYTICAL_GAS_MASS",
     "ANALYTICAL_ROLL_INERTIA",
@@ -79,3 +87,75 @@ TOTALS = {
     ("best_estimate", "I_yy"): "eq. 22 with the best-estimate components (and eq. 23's l_x = 3.750) gives 154.2",
     ("best_estimate", "m_x_t"): "8.58 + 3.22 + 5.11 = 16.91; R2 prints 16.9",
 }
+
+#: R2 prints no fin dimensions and no reference-point station (Fig. 11 and Fig. 2 only).
+TABLE_IV_FIT: Calibration = declare(Calibration(
+    name="R2 Table IV fin geometry and reference point",
+    report="R2",
+    value="delta fins with root leading edge 5.15 m, tip semispan 1.29 m at the stern; reference point 4.56 m",
+    inferred_from="Table IV planform C: (C_Lα)_T, (C_mα)_T and C_Lq (vortex lattice, fins on the Table I hull)",
+    reproduces="the other 18 Table IV numbers (planforms A and B built from the same fins by R2's Fig. 11 "
+               "rules); the fin plates of Table III's structure rows",
+    held_out="planform B's static and q derivatives within 1.4 %, planform A's within 7 %; the α̇ rows and C_lp "
+             "are off (quasi-steady lattice without wake lag; crossed fins without interference)",
+    module="tbal.reproductions.r2_langley._fin_geometry (tbal.langley.tail_planforms.fit_fin_geometry)"))
+
+#: R2 prints neither the fabric areal density nor the fins' mass.
+STRUCTURE_SPLIT: Calibration = declare(Calibration(
+    name="R2 structure shell and fin masses",
+    report="R2",
+    value="shell 4.90 kg (0.119 kg/m², seams included), four fins 3.38 kg",
+    inferred_from="Table III analytical m_s = 8.28 kg and a = 4.51 m (with the Table IV fin geometry)",
+    reproduces="Table III analytical I_xx,s and I_yy,s",
+    held_out="I_xx,s within 1.3 %, I_yy,s 8 % low",
+    module="tbal.langley.structure.split_structure_mass"))
+
+#: fields ``sigma`` (kg/m²), ``shell``, ``fins`` (kg).
+STRUCTURE_FIT = ("fitted: R2 gives neither the fabric areal density nor the fin mass, so the shell "
+                 "({shell:.2f} kg, {sigma:.3f} kg/m² with the seams spread over it) and the four triangular "
+                 "fins ({fins:.2f} kg) are split to give this row and its partner exactly")
+STRUCTURE_ROLL = ("held out: follows from the geometry once the masses are split; the fins are thin uniform "
+                  "plates, without R2's fin rings and cables")
+STRUCTURE_PITCH = ("held out, 8 % low: uniform triangular fin plates put the fin mass at 6.81 m; R2 modelled "
+                   "the balsa spars, Mylar and the front and rear fin rings piece by piece, and seam tapes "
+                   "as point masses, none of which it prints")
+
+_T4_WHY = {
+    "CL_alphadot": ("the lattice's α̇ term is quasi-steady (apparent mass of the fins' circulation, no wake "
+                    "lag); R2's oscillatory theory includes the lag, which lowers α̇ derivatives"),
+    "Cm_alphadot": ("quasi-steady α̇ term without wake lag (see C_Lα̇); R2 notes its own value omits body-fin "
+                    "interaction"),
+    "Cl_p": ("all four fins counted as two crossed flat wings without their mutual interference, which lowers "
+             "the roll damping of a cruciform; for A, each fin rolls about the axis with its cone image"),
+}
+
+
+def table_iv_explanation(row: str, column: str, fitted: bool, fin) -> str:
+    """Why a Table IV row differs (or that it was fitted).
+
+    Parameters
+    ----------
+    row, column : str
+        Table IV row and planform column.
+    fitted : bool
+        Whether the row is one of the three the fin geometry was fitted to.
+    fin : tbal.langley.tail_planforms.FinGeometry
+        The fitted geometry (quoted in the text).
+
+    Returns
+    -------
+    str
+        The explanation.
+    """
+    geo = (f"fins root leading edge {fin.root_leading_edge_m:.2f} m, tip semispan {fin.tip_semispan_m:.2f} m, "
+           f"reference point {fin.reference_point_m:.2f} m")
+    if fitted:
+        return f"fitted: one of the three planform-C numbers that fix the unprinted geometry ({geo})"
+    base = ("vortex lattice in place of R2's unpublished kernel-function program (36 collocation points per "
+            "semispan), on fins fitted to planform C")
+    if row in _T4_WHY:
+        return f"{base}; {_T4_WHY[row]}"
+    if column == "planform_A":
+        return (f"{base}; planform A's fin lies along the cone generator (12.5° to the axis), and R2's exact "
+                "reflection-plane layout is only sketched in its Fig. 11")
+    return base

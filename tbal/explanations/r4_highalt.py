@@ -10,7 +10,7 @@ from ..calibrations import Calibration, declare
 from ..highalt import spin
 
 __all__ = ["D_ROUNDED", "M0_ROUNDED", "K0_HELIUM", "MODE_SHAPE_DIGITS", "MODE_3_4_SHAPES",
-           "NORMALIZATION", "EQ9_FORM"]
+           "NORMALIZATION", "ANGLE_BOUND", "EQ9_FORM"]
 
 #: Table 1's D, below (6 V_b/π)^(1/3) by more than its last digit.
 D_ROUNDED: str = ("(6 × 39.0 × 10⁶ ft³/π)^(1/3) = 420.7 ft; R4 prints 420, rounded to two "
@@ -45,6 +45,18 @@ MODE_3_4_SHAPES: str = (
 
 #: the x_u = 1 rows of Table 2.
 NORMALIZATION: str = "normalization: R4 scales each eigenvector to x_u = 1, as tbal does"
+
+#: R4's "less than 0.02 deg" platform angle; fields ``case1``, ``case2`` (deg, the peaks)
+#: and ``consistent`` (deg, the larger peak with the other sign of the buoyancy moment).
+ANGLE_BOUND: str = (
+    "R4 prints a one-figure upper bound, not the peak: the computed peaks, {case1:.4f} deg "
+    "(case 1) and {case2:.4f} deg (case 2), lie under it, so R4's statement holds and the "
+    "relative difference is the margin below the bound; the tolerance, one unit of the printed "
+    "figure (0.01 deg), admits peaks from 0.01 to 0.03 deg, which contains every peak for which "
+    "0.02 is the tightest one-figure bound (the gust chapter shows the one-sided reading). With "
+    "the sign of the buoyancy moment consistent with eq. 6 the peak would be {consistent:.4f} deg, "
+    "above the bound"
+)
 
 EQ9_FORM: Calibration = declare(Calibration(
     name="R4 eq. 9 (lost)",

@@ -441,7 +441,8 @@ class LinkedBalloonSystem:
     def gust_response(self, plane: int, case: int | GustPulse, t_end: float = 100.0, *,
                       n_points: int = 2001,
                       gust_moment: Literal["eq13", "consistent"] = "eq13",
-                      method: Literal["exact", "ivp"] = "exact") -> Response:
+                      method: Literal["exact", "ivp"] = "exact",
+                      max_points: int = _response.MAX_POINTS) -> Response:
         """Response of one plane, from rest, to a gust pulse along the plane's axis.
 
         The pulse acts along x_1 for plane 1, x_2 for plane 2 and x_3 (vertical)
@@ -461,6 +462,8 @@ class LinkedBalloonSystem:
             See ``GUST_MOMENTS``.
         method : {"exact", "ivp"}
             Exact propagation between the pulse corners, or ``solve_ivp`` (DOP853).
+        max_points : int
+            Cap on output times plus gust corners, checked before allocation.
 
         Returns
         -------
@@ -468,7 +471,8 @@ class LinkedBalloonSystem:
         """
         gust = case if isinstance(case, GustPulse) else gust_case(case)
         mats = self.matrices(plane, gust_moment)
-        return _response.simulate(mats, t_end, n_points, gust, method=method)
+        return _response.simulate(mats, t_end, n_points, gust, method=method,
+                                  max_points=max_points)
 
     def initial_response(self, plane: int, q0, t_end: float = 100.0, *, qdot0=None,
                          n_points: int = 2001) -> Response:

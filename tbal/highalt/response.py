@@ -18,15 +18,17 @@ import pandas as pd
 import scipy.linalg
 from scipy.integrate import solve_ivp
 
-from ..validation import check_positive
+from ..validation import check_array, check_positive
 from .gusts import GustPulse
 from .matrices import GUST_INPUTS, PlaneMatrices, condense_massless, split_massless
 
-__all__ = ["METHODS", "Response", "StateMatrices", "state_matrices", "propagate_exact",
-           "propagate_ivp", "simulate"]
+__all__ = ["METHODS", "MAX_POINTS", "Response", "StateMatrices", "state_matrices",
+           "check_work", "mechanical_energy", "propagate_exact", "propagate_ivp", "simulate"]
 
 #: time-propagation methods of :meth:`LinkedBalloonSystem.gust_response`.
 METHODS: tuple[str, ...] = ("exact", "ivp")
+#: default cap on the time points (output times plus gust corners) of one response.
+MAX_POINTS: int = 200_000
 
 
 @dataclass(frozen=True)
@@ -172,6 +174,84 @@ def state_matrices(mats: PlaneMatrices) -> StateMatrices:
     return StateMatrices(A, B, Cout, Dout, S)
 
 
+def mechanical_energy(mats: PlaneMatrices, q, qdot) -> np.ndarray:
+    """Kinetic plus potential energy ``½ q̇ᵀ M q̇ + ½ qᵀ K q`` of one plane, ft·lb.
+
+    The energy of R4's eq. 5 and eq. 6 for small motion (the quadratic forms whose
+    Lagrange equations are eq. 13): constant in a free undamped response, falling
+    at the rate ``q̇ᵀ C q̇`` when the plane is damped.
+
+    Parameters
+    ----------
+    mats : PlaneMatrices
+        The plane's matrices.
+    q : array_like, shape (4,) or (4, n)
+        Coordinates, ft and rad.
+    qdot : array_like, shape of ``q``
+        Rates, ft/s and rad/s.
+
+    Returns
+    -------
+    ndarray, shape (n,) or ()
+        Energy, ft·lb.
+    """
+    q = check_array(q, "q")
+    qdot = check_array(qdot, "qdot")
+    if q.shape[:1] != (4,) or q.shape != qdot.shape:
+        raise ValueError(f"q and qdot must both have shape (4,) or (4, n); got {q.shape} and "
+                         f"{qdot.shape}")
+    kinetic = 0.5 * np.einsum("i...,ij,j...->...", qdot, mats.M, qdot)
+    potential = 0.5 * np.einsum("i...,ij,j...->...", q, mats.K, q)
+    return kinetic + potential
+
+
+def check_work(t_end: float, n_points: int, gust: GustPulse | None,
+               max_points: int = MAX_POINTS) -> int:
+    """Validate a run's size before anything is allocated; return the number of output times.
+
+    The work of a response grows with its output times and with the gust corners
+    (four per pulse) that the propagation steps through.
+
+    Parameters
+    ----------
+    t_end : float
+        Duration, s (> 0).
+    n_points : int
+        Number of output times (≥ 2).
+    gust : GustPulse or None
+        The gust (its period sets the number of corners).
+    max_points : int
+        Cap on output times plus gust corners (default :data:`MAX_POINTS`).
+
+    Returns
+    -------
+    int
+        ``n_points`` as an int.
+
+    Raises
+    ------
+    ValueError
+        For bad input, or a run beyond the cap (the message says how to raise it).
+    """
+    t_end = float(check_positive(t_end, "t_end", "s"))
+    try:
+        whole = int(n_points) == n_points and int(n_points) >= 2
+    except (TypeError, ValueError):
+        whole = False
+    if not whole:
+        raise ValueError(f"n_points must be an integer of at least 2; got {n_points!r}")
+    cap = float(check_positive(max_points, "max_points"))
+    corners = 0.0 if gust is None else 4.0 * (np.ceil(max(t_end - gust.tdelay, 0.0)
+                                                      / gust.trepeat) + 1.0)
+    need = float(n_points) + corners
+    if need > cap:
+        raise ValueError(
+            f"n_points = {int(n_points):,} output times and {corners:,.0f} gust corners over "
+            f"t_end = {t_end:g} s make {need:,.0f} time points; the cap is max_points = "
+            f"{cap:,.0f} (pass max_points={int(np.ceil(need))} to go past it deliberately)")
+    return int(n_points)
+
+
 def propagate_exact(A: np.ndarray, B: np.ndarray, x0: np.ndarray, t_eval: np.ndarray,
                     corners: np.ndarray, gust: GustPulse | None, axis: int) -> np.ndarray:
     """States at ``t_eval`` for a gust that is affine between ``corners`` (exact).
@@ -275,7 +355,7 @@ def propagate_ivp(A: np.ndarray, B: np.ndarray, x0: np.ndarray, t_eval: np.ndarr
 
 def simulate(mats: PlaneMatrices, t_end: float, n_points: int = 2001,
              gust: GustPulse | None = None, q0=None, qdot0=None,
-             method: str = "exact") -> Response:
+             method: str = "exact", max_points: int = MAX_POINTS) -> Response:
     """Response of one plane from an initial state to a gust along the plane's axis.
 
     The pulse acts along x_1 for plane 1, x_2 for plane 2 and x_3 for plane 3.
@@ -295,6 +375,9 @@ def simulate(mats: PlaneMatrices, t_end: float, n_points: int = 2001,
         Entries of condensed zero-inertia coordinates are not used.
     method : {"exact", "ivp"}
         :func:`propagate_exact` or :func:`propagate_ivp`.
+    max_points : int
+        Cap on output times plus gust corners, checked before anything is allocated
+        (default :data:`MAX_POINTS`); raise it to go past the cap deliberately.
 
     Returns
     -------
@@ -302,9 +385,8 @@ def simulate(mats: PlaneMatrices, t_end: float, n_points: int = 2001,
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}; got {method!r}")
-    t_end = float(check_positive(t_end, "t_end", "s"))
-    if int(n_points) < 2:
-        raise ValueError(f"n_points must be at least 2; got {n_points!r}")
+    n_points = check_work(t_end, n_points, gust, max_points)
+    t_end = float(t_end)
     sm = state_matrices(mats)
     axis = mats.plane - 1
 

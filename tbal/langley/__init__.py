@@ -20,7 +20,10 @@ from the section you are reading):
   and its forward model; :mod:`tbal.langley.towfit` — per-angle fits and the
   Fig. 15 polynomials; :mod:`tbal.langley.tow_campaign` — a synthetic tow campaign;
 * dynamic and lateral derivatives: :mod:`tbal.langley.derivatives` — tail estimates
-  and the lateral derivatives;
+  and the lateral derivatives; :mod:`tbal.langley.lifting_surface` — a planar vortex
+  lattice; :mod:`tbal.langley.tail_planforms` — Table IV for planforms A-C (Fig. 11);
+* structure (Table III structure column): :mod:`tbal.langley.structure` — hull shell
+  plus triangular fins;
 * R2's published tables (Table I hull, Table III columns, Table IV, the Fig. 15 fit):
   :mod:`tbal.langley.cases`.
 
@@ -30,8 +33,9 @@ functions added for the book's chapters are reached through their module.
 
 from __future__ import annotations
 
-from . import (aerostatics, apparent_mass, cases, chamber_density, derivatives, inertia, pendulum,
-               pendulum_montecarlo, tow_campaign, towcable, towfit, towtest, yaw_pendulum)
+from . import (aerostatics, apparent_mass, cases, chamber_density, derivatives, inertia, lifting_surface,
+               pendulum, pendulum_montecarlo, structure, tail_planforms, tow_campaign, towcable, towfit, towtest,
+               yaw_pendulum)
 from .aerostatics import (STANDARD_PRESSURE_PA, STANDARD_TEMPERATURE_K, AerostaticProperties, AerostaticTests,
                           aerostatic_properties, air_negative_buoyancy, buoyancy_from_tensions,
                           centers_of_mass_and_buoyancy, gas_constant, gas_density, gas_mass, hull_volume,

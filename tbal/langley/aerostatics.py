@@ -41,6 +41,7 @@ __all__ = [
     "net_buoyancy",
     "matching_temperature",
     "reference_area",
+    "volume_of_gas_mass",
 ]
 
 #: sea-level pressure of the standard atmosphere, Pa.
@@ -548,3 +549,24 @@ def reference_area(volume_m3: float | np.ndarray) -> float | np.ndarray:
     """
     v = check_positive(volume_m3, "volume_m3", "m³")
     return scalar_or_array(v ** (2.0 / 3.0), v)
+
+
+def volume_of_gas_mass(gas_mass_kg: float | np.ndarray, gas_density_kg_m3: float) -> float | np.ndarray:
+    """Hull volume a stated gas mass fills at a stated density, V = m_g / ρ_g (eq. 3 inverted).
+
+    Parameters
+    ----------
+    gas_mass_kg : float or array_like
+        Gas mass m_g, kg (≥ 0).
+    gas_density_kg_m3 : float
+        Gas density ρ_g, kg/m³ (> 0).
+
+    Returns
+    -------
+    float or ndarray
+        Volume, m³.
+    """
+    m = check_array(gas_mass_kg, "gas_mass_kg", 0.0, unit="kg")
+    rho = float(check_positive(gas_density_kg_m3, "gas_density_kg_m3", "kg/m³"))
+    out = m / rho
+    return float(out) if np.ndim(out) == 0 else out

@@ -8,15 +8,18 @@ Table IV tail derivatives and the Fig. 15 tow-test curves.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import pandas as pd
 
 from .. import published
 from ..atmosphere import M_AIR
-from .aerostatics import gas_density
+from .aerostatics import gas_density, reference_area
 from .derivatives import LongitudinalDerivatives, tail_arm_ratio
 from .inertia import MassComponents
 from .pendulum import gas_rt_ratio
+from .tail_planforms import FinGeometry, fit_fin_geometry
 from .towfit import TowPolynomials
 from .yaw_pendulum import YawTruth
 
@@ -27,6 +30,8 @@ __all__ = [
     "table_iv",
     "longitudinal_derivatives",
     "published_polynomials",
+    "reference_values",
+    "table_iv_fin_geometry",
 ]
 
 _TABLE_III_ROWS = ("m_s", "a", "I_xx_s", "I_yy_s", "m_g", "b", "I_xx_g", "I_yy_g",
@@ -149,3 +154,36 @@ def longitudinal_derivatives(planform: str = "A") -> LongitudinalDerivatives:
     return LongitudinalDerivatives(
         float(cla), float(cma), p["CL_alphadot"], p["Cm_alphadot"], p["CL_q"], p["Cm_q"], p["CL_alpha_T"],
         tail_arm_ratio(p["CL_alpha_T"], p["Cm_alpha_T"]), p["Cl_p"])
+
+
+def reference_values() -> tuple[float, float]:
+    """R2's reference area S = V_b^(2/3) and length c̄ from Table II.
+
+    Returns
+    -------
+    reference_area_m2, reference_length_m : float
+        S (m²) and c̄ (m).
+    """
+    vb = published.value("R2", "II", "volume", "V_b")
+    return float(reference_area(vb)), published.value("R2", "II", "reference_length", "c_bar")
+
+
+@lru_cache(maxsize=1)
+def table_iv_fin_geometry() -> FinGeometry:
+    """Fin geometry and reference point fitted to Table IV planform C ((C_Lα)_T, (C_mα)_T, C_Lq).
+
+    R2 prints no fin dimensions and no reference-point station; the declared
+    calibration ``R2 Table IV fin geometry and reference point`` records the fit.
+
+    Returns
+    -------
+    FinGeometry
+        Root leading edge, tip semispan and reference point, m from the nose.
+    """
+    x, r = hull_table()
+    s_ref, cbar = reference_values()
+
+    def t4(row):
+        return published.value("R2", "IV", row, "planform_C")
+
+    return fit_fin_geometry(x, r, s_ref, cbar, t4("CL_alpha_T"), t4("Cm_alpha_T"), t4("CL_q"), "C")

@@ -23,6 +23,7 @@ __all__ = [
     "table_ix_held_out",
     "table_xiii_solution",
     "table_xiv_solutions",
+    "tether_source_errors",
     "table_xiv_comparison",
     "error_study",
     "cd_study",
@@ -105,7 +106,8 @@ def _ix_own(column: str, p: pd.Series, bs: float) -> float:
 
 
 @lru_cache(maxsize=4)
-def table_xiii_solution(step_ft: float = 200.0, tabulated_wind: bool = True) -> cable.CableSolution:
+def table_xiii_solution(step_ft: float = 200.0, tabulated_wind: bool = True,
+                        tether: str = "strength") -> cable.CableSolution:
     """R1 Table XIII case solved by the difference scheme.
 
     Parameters
@@ -114,19 +116,23 @@ def table_xiii_solution(step_ft: float = 200.0, tabulated_wind: bool = True) -> 
         Step, ft.
     tabulated_wind : bool
         Use the wind as R1's program did (fit at 1,000-ft points) rather than the fit.
+    tether : {"strength", "printed"}
+        The tether built from its breaking strength (end to end) or the printout's
+        diameter and weight (:func:`tbal.r1_inputs.table_xiii_case`).
 
     Returns
     -------
     CableSolution
     """
-    c = table_xiii_case()
+    c = table_xiii_case(tether)
     return cable.solve(c.tether, c.top_altitude_ft, c.lift_lb, c.drag_lb,
                        wind_fps=r1_wind() if tabulated_wind else None, step_ft=step_ft)
 
 
 @lru_cache(maxsize=8)
 def table_xiv_solutions(cd: float = cable.DEFAULT_CD, tabulated_wind: bool = True,
-                        method: str = "difference") -> dict[str, cable.CableSolution]:
+                        method: str = "difference", tether: str = "strength"
+                        ) -> dict[str, cable.CableSolution]:
     """The eight Table XIV cables, keyed by system.
 
     Parameters
@@ -137,6 +143,9 @@ def table_xiv_solutions(cd: float = cable.DEFAULT_CD, tabulated_wind: bool = Tru
         R1's tabulated wind (True) or the fit (False).
     method : {"difference", "ode"}
         Solver.
+    tether : {"strength", "printed"}
+        Tethers built from their breaking strengths (end to end) or Table XIV's
+        printed diameters and weights (:func:`tbal.r1_inputs.table_xiv_tether`).
 
     Returns
     -------
@@ -144,7 +153,7 @@ def table_xiv_solutions(cd: float = cable.DEFAULT_CD, tabulated_wind: bool = Tru
     """
     sy = table_xiv_systems()
     w = r1_wind() if tabulated_wind else None
-    ts = [table_xiv_tether(s) for s in sy.index]
+    ts = [table_xiv_tether(s, tether) for s in sy.index]
     if method == "difference":
         b = cable.solve_many(ts, sy["altitude_ft"].to_numpy(), sy["lift_lb"].to_numpy(),
                              sy["drag_lb"].to_numpy(), cd=cd, wind_fps=w, profiles=True)
@@ -185,6 +194,42 @@ def table_xiv_comparison(solutions: dict[str, cable.CableSolution] | None = None
             row[f"{col}_computed"] = val
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+@lru_cache(maxsize=2)
+def tether_source_errors() -> pd.DataFrame:
+    """Table XIII and XIV computed end to end and from the printed tethers, against the report.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``table`` (``"XIII"``, ``"XIV"``) and ``column``; columns
+        ``end_to_end_max_pct`` and ``printed_tether_max_pct`` (largest relative error,
+        %, over the table's cells of that column) and ``cells``.
+    """
+    out = []
+    pub = published.table("R1", "XIII")
+    for src, name in (("strength", "end_to_end_max_pct"), ("printed", "printed_tether_max_pct")):
+        p = table_xiii_solution(tether=src).profile.set_index("length_ft")
+        for col in ("x_ft", "z_ft", "phi_deg", "tension_lb"):
+            cells = pub[(pub["column"] == col) & (pub["row"] != "0")
+                        & pub["row"].str.fullmatch(r"\d+")]
+            got = np.array([p.loc[float(r), col] for r in cells["row"]])
+            err = 100.0 * np.abs(got / cells["value"].to_numpy() - 1.0)
+            out.append({"table": "XIII", "column": col, "source": name,
+                        "max": float(err.max()), "cells": len(cells)})
+        comp = table_xiv_comparison(table_xiv_solutions(tether=src))
+        for col in _XIV_UNITS:
+            pubv = comp[f"{col}_published"].to_numpy()
+            ok = np.isfinite(pubv) & (pubv != 0.0)
+            err = 100.0 * np.abs(comp[f"{col}_computed"].to_numpy()[ok] / pubv[ok] - 1.0)
+            out.append({"table": "XIV", "column": col, "source": name,
+                        "max": float(err.max()), "cells": int(ok.sum())})
+    frame = pd.DataFrame(out)
+    wide = frame.pivot_table(index=["table", "column"], columns="source", values="max",
+                             sort=False)
+    wide["cells"] = frame.groupby(["table", "column"], sort=False)["cells"].first()
+    return wide[["end_to_end_max_pct", "printed_tether_max_pct", "cells"]]
 
 
 @lru_cache(maxsize=2)
@@ -346,11 +391,13 @@ def table_xiii() -> list[Comparison]:
         tol = _tol("XIII", r.row, r.column)
         if r.row == "5800":
             inp = published.wide("R1", "XIII").loc["inputs"]
-            got = 5800.0 * inp["weight_lb_per_ft"]
+            got = 5800.0 * table_xiii_case().tether.weight_lb_per_ft
             # stated limit: the printed weight per foot carries half a unit of its last digit
             tol = _tol("XIII", "inputs", "weight_lb_per_ft")
+            expl = why.XIII_TETHER_WEIGHT if abs(got / r.value - 1.0) > tol else ""
             rows.append(Comparison("R1", "XIII", "5800 ft cable weight", r.value, got, "lb", tol,
-                                   basis="arithmetic", calibration=why.XIII_WEIGHT_RELATION))
+                                   expl, basis="calibrated",
+                                   calibration=why.TABLE_IX_READING.name))
             continue
         if (r.row, r.column) == ("0", "tension_lb"):
             continue  # the balloon-end tension: scored once, as Table XII's operational tension
@@ -408,12 +455,14 @@ def table_xiv() -> list[Comparison]:
             continue
         t = tethers.nolaro(float(xiv.loc[s, "breaking_strength_lb"]))
         # the diameter is scored once, as Table XII's tether O.D.; the weight is printed here only
+        below = t.breaking_strength_lb < tethers.NOLARO_R1_FIRST_ROW_LB
         for col, got, unit in (("weight_lb_per_ft", t.weight_lb_per_ft, "lb/ft"),):
             pub = float(xiv.loc[s, col])
             tol = _tol("XIV", s, col)
             expl = why.XIV_NOLARO_CURVES if abs(got / pub - 1) > tol else ""
             rows.append(Comparison("R1", "XIV", f"{s} NOLARO {col}", pub, got, unit, tol, expl,
-                                   basis="held-out", calibration=why.BSN_LINE.name))
+                                   basis="calibrated" if below else "held-out",
+                                   calibration=why.TABLE_IX_READING.name))
     return rows
 
 

@@ -39,11 +39,13 @@ from ..diagnostics.r1_mass import (  # noqa: F401  (re-exported: importable from
 from ..explanations import r1_mass as text
 from ..comparison import Comparison, register
 
-__all__ = ["ALLOWANCE_CALIBRATION", "table_vii_mass", "inertia_table", "r3_table_ii", "table_vii_explanation", "r3_explanations"]
+__all__ = ["ALLOWANCE_CALIBRATION", "CG_CALIBRATION", "table_vii_mass", "inertia_table", "r3_table_ii", "table_vii_explanation", "r3_explanations"]
 
 _VII_SKIP = {"altitude", "volume", "weight", "cg_x", "cg_z", "length", "ca_pitch_z"}
 #: the calibration of the longitudinal additional masses (TABLE_VII_ALLOWANCE).
 ALLOWANCE_CALIBRATION = text.longitudinal_allowance(TABLE_VII_ALLOWANCE)
+#: the structure CG of the Figs 25-30 curves (drawn, not scored).
+CG_CALIBRATION = text.structure_cg_interpolation()
 
 
 def table_vii_explanation(row: str, column: str) -> str:

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+
 from .. import langley, published
 from ..atmosphere import M_AIR
 from ..explanations import r2_langley as why
-from ..langley import aerostatics, apparent_mass
+from ..langley import aerostatics, apparent_mass, structure, tail_planforms
 from ..langley import cases as r2
 from ..comparison import Comparison, register
 
@@ -64,7 +65,7 @@ def table_iii() -> list[Comparison]:
     def prec(row, col="analytical"):
         return published.precision("R2", "III", row, col)
 
-    rows = [
+    rows = _structure(p, prec) + [
         Comparison("R2", "III", "analytical b (gas centroid)", p("b"), gas.centroid_m, "m", prec("b"),
                    why.ANALYTICAL_CENTROID),
         Comparison("R2", "III", "analytical m_g", p("m_g"), gas.mass_kg, "kg", prec("m_g"), why.ANALYTICAL_GAS_MASS),
@@ -88,6 +89,54 @@ def table_iii() -> list[Comparison]:
             rows.append(Comparison("R2", "III", f"{col} {row} (eqs 21-23)", p(row, col), float(tot[row]), unit,
                                    prec(row, col), why.TOTALS.get((col, row), ""), basis="arithmetic",
                                    calibration=why.TOTALS_RELATION))
+    return rows
+
+
+def _fin_geometry() -> tail_planforms.FinGeometry:
+    """Fin geometry fitted to Table IV planform C (see ``why.TABLE_IV_FIT``)."""
+    return r2.table_iv_fin_geometry()
+
+
+def _structure(p, prec) -> list[Comparison]:
+    """Structure column: shell + four triangular fins, masses split to give R2's m_s and a."""
+    x, r = r2.hull_table()
+    fin = _fin_geometry()
+    split = structure.split_structure_mass(x, r, fin, p("m_s"), p("a"), _N_SEGMENTS)
+    st = structure.structure_properties(x, r, fin, split, _N_SEGMENTS)
+    cal = why.STRUCTURE_SPLIT.name
+    note = why.STRUCTURE_FIT.format(sigma=split.areal_density_kg_m2, shell=split.shell_mass_kg,
+                                    fins=split.fin_mass_kg)
+    return [
+        Comparison("R2", "III", "analytical m_s (shell + fins, split fitted)", p("m_s"), st.mass_kg, "kg",
+                   prec("m_s"), note, basis="calibrated", calibration=cal),
+        Comparison("R2", "III", "analytical a (shell + fins, split fitted)", p("a"), st.centroid_m, "m",
+                   prec("a"), note, basis="calibrated", calibration=cal),
+        Comparison("R2", "III", "analytical I_xx,s (shell + fins)", p("I_xx_s"), st.i_xx_kg_m2, "kg m²",
+                   prec("I_xx_s"), why.STRUCTURE_ROLL, basis="held-out", calibration=cal),
+        Comparison("R2", "III", "analytical I_yy,s (shell + fins)", p("I_yy_s"), st.i_yy_kg_m2, "kg m²",
+                   prec("I_yy_s"), why.STRUCTURE_PITCH, basis="held-out", calibration=cal),
+    ]
+
+
+_T4_ROWS = ("CL_alpha_T", "CL_alphadot", "CL_q", "Cm_alpha_T", "Cm_alphadot", "Cm_q", "Cl_p")
+_T4_FITTED = {("planform_C", "CL_alpha_T"), ("planform_C", "Cm_alpha_T"), ("planform_C", "CL_q")}
+
+
+@register("R2", "IV")
+def table_iv() -> list[Comparison]:
+    """R2 Table IV by a vortex lattice on the three planforms, fins and reference point fitted to C."""
+    x, r = r2.hull_table()
+    fin = _fin_geometry()
+    comp = tail_planforms.table_iv_derivatives(x, r, fin, *r2.reference_values())
+    rows = []
+    for col in comp.columns:
+        for row in _T4_ROWS:
+            fitted = (col, row) in _T4_FITTED
+            rows.append(Comparison(
+                "R2", "IV", f"{row} {col.replace('_', ' ')} (vortex lattice)", published.value("R2", "IV", row, col),
+                float(comp.loc[row, col]), "1/rad", published.precision("R2", "IV", row, col),
+                why.table_iv_explanation(row, col, fitted, fin), basis="calibrated" if fitted else "held-out",
+                calibration=why.TABLE_IV_FIT.name))
     return rows
 
 

@@ -1,18 +1,27 @@
-"""R4: LACATE Table 1 (derived properties) and Table 2 (modal analysis).
+"""R4: LACATE Table 1 (derived properties), Table 2 (modal analysis) and the gust result.
 
 Tolerances are the printed precision (half a unit in the last printed digit,
-:func:`tbal.published.precision`).  Each quantity is scored once: Table 2 prints
-every mode's frequency and period (τ = 2π/Ω), so the period goes to ``also_published``.
+:func:`tbal.published.precision`), except the text's platform-angle bound, which is an
+upper bound printed to one figure (see :data:`tbal.explanations.r4_highalt.ANGLE_BOUND`).
+Each quantity is scored once: Table 2 prints every mode's frequency and period
+(τ = 2π/Ω), so the period goes to ``also_published``.
 """
 
 from __future__ import annotations
+
+import numpy as np
 
 from .. import published
 from ..explanations import r4_highalt as why
 from ..highalt import lacate
 from ..comparison import Comparison, register
+from ..units import DEG
 
-__all__ = ["table_1_derived", "table_2_modes"]
+__all__ = ["PLATFORM_ANGLE_SPAN_S", "table_1_derived", "table_2_modes", "text_platform_angle"]
+
+#: length of the gust responses whose largest platform angle is compared with R4's bound, s
+#: (the span of the gust chapter's figures; R4's Figs 6-9 time axes are not legible).
+PLATFORM_ANGLE_SPAN_S: float = 100.0
 
 
 def _p(table: str, row: str, column: str) -> float:
@@ -76,3 +85,26 @@ def table_2_modes() -> list[Comparison]:
         rows.append(Comparison("R4", "2", f"mode {mode} {r.column}", r.value, float(computed),
                                unit, tol, **kw))
     return rows
+
+
+@register("R4", "text")
+def text_platform_angle() -> list[Comparison]:
+    """R4's Results: the platform pendulation angle stays below 0.02° in the gust cases."""
+    s = lacate()
+    bound = published.value("R4", "text", "platform_angle", "max_bound")
+
+    def peak(case: int, moment: str) -> float:
+        resp = s.gust_response(1, case, PLATFORM_ANGLE_SPAN_S, gust_moment=moment)
+        return float(np.abs(resp.q[3]).max() / DEG)
+
+    peaks = [peak(case, "eq13") for case in (1, 2)]
+    consistent = max(peak(case, "consistent") for case in (1, 2))
+    # one unit of the single printed figure over the bound: "less than 0.02" is the
+    # tightest one-figure bound for any peak between 0.01 and 0.02
+    unit = 2.0 * published.precision("R4", "text", "platform_angle", "max_bound") * bound
+    return [
+        Comparison("R4", "text", "largest platform angle θ(3), cases 1 and 2, first 100 s "
+                   "(R4: less than 0.02°)", bound, max(peaks), "deg", unit / bound,
+                   why.ANGLE_BOUND.format(case1=peaks[0], case2=peaks[1],
+                                          consistent=consistent)),
+    ]

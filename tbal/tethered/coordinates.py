@@ -8,9 +8,13 @@ confluence point C; :func:`body_point` turns them into body coordinates
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-__all__ = ["coordinate_names", "index", "body_point", "cross_matrix"]
+from ..validation import check_array
+
+__all__ = ["coordinate_names", "index", "body_point", "cross_matrix", "HullFrame"]
 
 
 def coordinate_names(n_links: int) -> tuple[str, ...]:
@@ -85,3 +89,86 @@ def cross_matrix(v: np.ndarray) -> np.ndarray:
     """
     x, y, z = v
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+@dataclass(frozen=True)
+class HullFrame:
+    """Where the confluence point C sits in the hull's own axes.
+
+    R3's Table II gives points in feet aft of the theoretical bow and feet below
+    the hull centreline; its stability printouts give the same points as
+    ``(aft, below)`` feet from C (RJ, RK).  The two differ by the position of C,
+    so one point known in both frames fixes it (:meth:`from_point`), and any
+    printout point then converts (:meth:`to_hull`, :meth:`to_printout`).
+
+    Attributes
+    ----------
+    confluence_aft_ft : float
+        C, ft aft of the bow.
+    confluence_below_ft : float
+        C, ft below the hull centreline (positive: below).
+    """
+
+    confluence_aft_ft: float
+    confluence_below_ft: float
+
+    def __post_init__(self) -> None:
+        check_array(self.confluence_aft_ft, "confluence_aft_ft", unit="ft")
+        check_array(self.confluence_below_ft, "confluence_below_ft", unit="ft")
+
+    @classmethod
+    def from_point(cls, hull_ft: tuple[float, float], printout_ft: tuple[float, float]) -> "HullFrame":
+        """The frame from one point given in both: ``hull - printout``.
+
+        Parameters
+        ----------
+        hull_ft : tuple of float
+            ``(aft of the bow, below the centreline)``, ft.
+        printout_ft : tuple of float
+            The same point as ``(aft of C, below C)``, ft.
+
+        Returns
+        -------
+        HullFrame
+        """
+        h = check_array(hull_ft, "hull_ft", unit="ft").reshape(-1)
+        p = check_array(printout_ft, "printout_ft", unit="ft").reshape(-1)
+        if h.size != 2 or p.size != 2:
+            raise ValueError("hull_ft and printout_ft must be (aft, below) pairs, ft")
+        return cls(float(h[0] - p[0]), float(h[1] - p[1]))
+
+    def to_hull(self, printout_ft: tuple[float, float]) -> tuple[float, float]:
+        """A printout point ``(aft of C, below C)`` in hull axes (aft of the bow, below the centreline), ft.
+
+        Parameters
+        ----------
+        printout_ft : tuple of float
+            ``(aft, below)`` ft from C.
+
+        Returns
+        -------
+        tuple of float
+            ``(aft of the bow, below the centreline)``, ft.
+        """
+        p = check_array(printout_ft, "printout_ft", unit="ft").reshape(-1)
+        if p.size != 2:
+            raise ValueError("printout_ft must be an (aft, below) pair, ft")
+        return (float(p[0] + self.confluence_aft_ft), float(p[1] + self.confluence_below_ft))
+
+    def to_printout(self, hull_ft: tuple[float, float]) -> tuple[float, float]:
+        """A hull-axes point (aft of the bow, below the centreline) as ``(aft of C, below C)``, ft.
+
+        Parameters
+        ----------
+        hull_ft : tuple of float
+            ``(aft of the bow, below the centreline)``, ft.
+
+        Returns
+        -------
+        tuple of float
+            ``(aft, below)`` ft from C.
+        """
+        h = check_array(hull_ft, "hull_ft", unit="ft").reshape(-1)
+        if h.size != 2:
+            raise ValueError("hull_ft must be an (aft, below) pair, ft")
+        return (float(h[0] - self.confluence_aft_ft), float(h[1] - self.confluence_below_ft))

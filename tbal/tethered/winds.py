@@ -18,7 +18,7 @@ from ..validation import check_array
 from ..wind import TabulatedWind
 
 __all__ = ["wind_toward_deg", "wind_from_deg", "wind_vector_ne", "pilot_reading_wind",
-           "relative_wind_turn_deg"]
+           "relative_wind_turn_deg", "direction_spread_deg"]
 
 
 def wind_toward_deg(from_deg: "np.ndarray | list[float] | float") -> np.ndarray:
@@ -122,3 +122,26 @@ def relative_wind_turn_deg(side_fps: "np.ndarray | float", steady_fps: "np.ndarr
     side = check_array(side_fps, "side_fps", unit="ft/s")
     steady = check_array(steady_fps, "steady_fps", 0.0, np.inf, lo_open=True, unit="ft/s")
     return np.degrees(np.arctan2(side, steady))
+
+
+def direction_spread_deg(directions_deg: "np.ndarray | list[float]") -> float:
+    """How far a set of wind directions spreads: the narrowest arc holding them all.
+
+    Bearings wrap at 360°, so 350° and 10° spread by 20°, not 340°.
+
+    Parameters
+    ----------
+    directions_deg : array_like
+        Bearings, degrees (any convention, "from" or "toward", as long as one is used).
+
+    Returns
+    -------
+    float
+        Width of the narrowest arc containing every bearing, degrees, in [0, 360).
+    """
+    d = check_array(directions_deg, "directions_deg", unit="deg").reshape(-1)
+    if d.size == 0:
+        raise ValueError("directions_deg must hold at least one bearing, deg")
+    b = np.sort(np.mod(d, 360.0))
+    gaps = np.diff(np.concatenate([b, [b[0] + 360.0]]))
+    return float(360.0 - gaps.max())
