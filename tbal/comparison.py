@@ -14,13 +14,15 @@ from typing import Callable, Iterable
 
 import numpy as np
 
-__all__ = ["BASES", "HEADLINE_BASES", "BASELINE_RTOL", "Comparison", "Reproduction", "REGISTRY",
+__all__ = ["BASES", "HEADLINE_BASES", "BOUNDS", "BASELINE_RTOL", "Comparison", "Reproduction", "REGISTRY",
            "register"]
 
 #: what a row can prove, strongest first.
 BASES: tuple[str, ...] = ("independent", "held-out", "calibrated", "arithmetic")
 #: the bases a headline counts: genuine predictions.
 HEADLINE_BASES: tuple[str, ...] = ("independent", "held-out")
+#: what ``published`` is: the value itself, or a bound the report states.
+BOUNDS: tuple[str, ...] = ("", "upper", "lower")
 #: default largest relative change of a computed value against its baseline.
 BASELINE_RTOL: float = 1e-6
 
@@ -61,6 +63,11 @@ class Comparison:
     also_published : str
         Where else the report prints the same quantity, with the value printed there
         (a quantity is scored once).
+    bound : {"", "upper", "lower"}
+        ``""`` when the report prints the value itself; ``"upper"`` (``"lower"``) when
+        it states only that the quantity stays below (above) ``published``: the
+        relative error is then the amount by which the computed value breaks the
+        bound, zero when it keeps it (:data:`BOUNDS`).
     """
 
     report: str
@@ -76,6 +83,7 @@ class Comparison:
     baseline_rtol: float = BASELINE_RTOL
     baseline_note: str = ""
     also_published: str = ""
+    bound: str = ""
 
     def __post_init__(self) -> None:
         where = f"{self.report} {self.table} {self.item!r}"
@@ -88,13 +96,24 @@ class Comparison:
         if not (self.baseline_rtol >= BASELINE_RTOL and np.isfinite(self.baseline_rtol)):
             raise ValueError(f"{where}: baseline_rtol must be in [{BASELINE_RTOL:g}, inf); "
                              f"got {self.baseline_rtol!r}")
+        if self.bound not in BOUNDS:
+            raise ValueError(f"{where}: bound must be one of {', '.join(map(repr, BOUNDS))}; "
+                             f"got {self.bound!r}")
         if self.baseline_rtol != BASELINE_RTOL and not self.baseline_note.strip():
             raise ValueError(f"{where}: a looser baseline_rtol needs a baseline_note saying why")
 
     @property
     def rel_error(self) -> float:
-        """Relative error |computed − published| / |published| (absolute if published is 0)."""
+        """Relative error |computed − published| / |published| (absolute if published is 0).
+
+        For a bound, the amount by which the computed value breaks it, over the bound
+        (zero when the bound holds).
+        """
         diff = abs(float(self.computed) - float(self.published))
+        if self.bound == "upper":
+            diff = max(float(self.computed) - float(self.published), 0.0)
+        elif self.bound == "lower":
+            diff = max(float(self.published) - float(self.computed), 0.0)
         if not np.isfinite(diff):
             return float("inf")
         scale = abs(float(self.published))

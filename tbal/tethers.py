@@ -414,9 +414,11 @@ def nolaro(
         with a rule that does not use it.
     """
     rule = _rule_checked(rule)
-    bs = check_range(breaking_strength_lb, "breaking_strength_lb", 0.0, _NOLARO_MAX_LB, "lb")
-    if bs <= 0.0:
-        raise ValueError(f"breaking_strength_lb must be in (0, {_NOLARO_MAX_LB:g}] lb, got {bs!r}")
+    bs_arr = check_array(breaking_strength_lb, "breaking_strength_lb", 0.0, _NOLARO_MAX_LB,
+                         lo_open=True, unit="lb")
+    if bs_arr.ndim != 0:
+        raise ValueError(f"breaking_strength_lb must be a scalar, got shape {bs_arr.shape}")
+    bs = float(bs_arr)
     if rule == "auto":
         rule = str(nolaro_rule_for(bs))
     if rule == "r1":

@@ -7,6 +7,7 @@ valid range, instead of propagating NaN.
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -58,6 +59,18 @@ def check_array(
         If ``value`` is not numeric, not finite, or outside the interval.
     """
     arr = _as_float(value, name)
+    if arr.ndim == 0:  # the common scalar case, without array reductions
+        v = float(arr)
+        if (math.isfinite(v) and (v > lo if lo_open else v >= lo)
+                and (v < hi if hi_open else v <= hi)):
+            return arr
+    elif arr.size == 0:
+        return arr
+    else:
+        a_min, a_max = float(arr.min()), float(arr.max())  # NaN propagates into both
+        if (math.isfinite(a_min) and math.isfinite(a_max) and (a_min > lo if lo_open else a_min >= lo)
+                and (a_max < hi if hi_open else a_max <= hi)):
+            return arr
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {value!r}")
     below = arr <= lo if lo_open else arr < lo

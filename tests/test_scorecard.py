@@ -163,3 +163,17 @@ def test_errata_lists_every_correction():
     assert (err["evidence"].str.len() > 0).all()
     row = err[(err.table == "VI") & (err.column == "alpha_operational_bj")].iloc[0]
     assert row.printed == "0.6" and row.corrected == 9.0
+
+
+def test_a_bound_is_scored_by_how_far_it_is_broken():
+    from tbal.comparison import Comparison
+
+    under = Comparison("R4", "t", "peak", 0.02, 0.012, "deg", 0.0, bound="upper")
+    over = Comparison("R4", "t", "peak", 0.02, 0.025, "deg", 0.0, bound="upper")
+    assert under.rel_error == 0.0
+    assert abs(over.rel_error - 0.25) < 1e-12
+    assert Comparison("R1", "t", "floor", 10.0, 12.0, "lb", 0.0, bound="lower").rel_error == 0.0
+    assert abs(Comparison("R1", "t", "floor", 10.0, 8.0, "lb", 0.0, bound="lower").rel_error
+               - 0.2) < 1e-12
+    with pytest.raises(ValueError, match="bound must be one of"):
+        Comparison("R1", "t", "x", 1.0, 1.0, "lb", 0.0, bound="below")

@@ -49,13 +49,9 @@ NORMALIZATION: str = "normalization: R4 scales each eigenvector to x_u = 1, as t
 #: R4's "less than 0.02 deg" platform angle; fields ``case1``, ``case2`` (deg, the peaks)
 #: and ``consistent`` (deg, the larger peak with the other sign of the buoyancy moment).
 ANGLE_BOUND: str = (
-    "R4 prints a one-figure upper bound, not the peak: the computed peaks, {case1:.4f} deg "
-    "(case 1) and {case2:.4f} deg (case 2), lie under it, so R4's statement holds and the "
-    "relative difference is the margin below the bound; the tolerance, one unit of the printed "
-    "figure (0.01 deg), admits peaks from 0.01 to 0.03 deg, which contains every peak for which "
-    "0.02 is the tightest one-figure bound (the gust chapter shows the one-sided reading). With "
-    "the sign of the buoyancy moment consistent with eq. 6 the peak would be {consistent:.4f} deg, "
-    "above the bound"
+    "R4 prints an upper bound, not the peak: the computed peaks, {case1:.4f} deg (case 1) and "
+    "{case2:.4f} deg (case 2), lie under it, so the statement holds; with the sign of the "
+    "buoyancy moment consistent with eq. 6 the peak would be {consistent:.4f} deg, above it"
 )
 
 EQ9_FORM: Calibration = declare(Calibration(

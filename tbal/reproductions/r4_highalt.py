@@ -2,7 +2,8 @@
 
 Tolerances are the printed precision (half a unit in the last printed digit,
 :func:`tbal.published.precision`), except the text's platform-angle bound, which is an
-upper bound printed to one figure (see :data:`tbal.explanations.r4_highalt.ANGLE_BOUND`).
+upper bound: the row holds when the computed peak stays under it (``Comparison.bound``;
+see :data:`tbal.explanations.r4_highalt.ANGLE_BOUND`).
 Each quantity is scored once: Table 2 prints every mode's frequency and period
 (τ = 2π/Ω), so the period goes to ``also_published``.
 """
@@ -99,12 +100,10 @@ def text_platform_angle() -> list[Comparison]:
 
     peaks = [peak(case, "eq13") for case in (1, 2)]
     consistent = max(peak(case, "consistent") for case in (1, 2))
-    # one unit of the single printed figure over the bound: "less than 0.02" is the
-    # tightest one-figure bound for any peak between 0.01 and 0.02
-    unit = 2.0 * published.precision("R4", "text", "platform_angle", "max_bound") * bound
+    # R4 states a bound, not a value: the row holds when the computed peak stays under it
     return [
         Comparison("R4", "text", "largest platform angle θ(3), cases 1 and 2, first 100 s "
-                   "(R4: less than 0.02°)", bound, max(peaks), "deg", unit / bound,
+                   "(R4: less than 0.02°)", bound, max(peaks), "deg", 0.0,
                    why.ANGLE_BOUND.format(case1=peaks[0], case2=peaks[1],
-                                          consistent=consistent)),
+                                          consistent=consistent), bound="upper"),
     ]
