@@ -215,9 +215,10 @@ def test_platform_angle_row():
     row = card.iloc[0]
     bound = published.value("R4", "text", "platform_angle", "max_bound")
     assert row["basis"] == "independent" and row["published"] == bound
-    assert_allclose(row["tolerance"], 0.01 / 0.02, rtol=1e-12)  # one unit of the one figure
+    # R4 states an upper bound: the row holds (no error) while the peak stays under it
+    assert row["bound"] == "upper" and row["tolerance"] == 0.0
     assert 0.5 * bound <= row["computed"] < bound  # 0.02 is the tightest one-figure bound
-    assert row["within"]
+    assert row["rel_error"] == 0.0 and row["status"] == "exact" and row["within"]
     system = highalt.lacate()
     peak = max(np.abs(system.gust_response(1, c, 100.0).q[3]).max() for c in (1, 2)) / DEG
     assert_allclose(row["computed"], peak, rtol=1e-12)
