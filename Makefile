@@ -1,7 +1,8 @@
 # tbal — build the book and run the tests.  Every target sets up .venv first,
 # from requirements.txt, with nothing but Python 3.11 installed.
 #   make book    the warning-free book in _build/html
-#   make test    every notebook (nbval), the book, then the unit tests beside the browser test
+#   make test    every notebook (nbval), the book (from nbval's executions), then the unit
+#                tests beside the browser test
 #   make bench   benchmarks/run.py (timings and ratios, one run)
 PYTHON ?= python3
 VENV   := .venv
@@ -52,10 +53,16 @@ $(FAVICON):
 	  '<ellipse cx="13" cy="11" rx="12" ry="7.5" fill="#b03a2e"/>' \
 	  '<path d="M2 11 L-1 6 M2 11 L-1 16" stroke="#b03a2e" stroke-width="2"/></svg>' > $@
 
+# the hash of tbal's code and data (a shell command)
+HASH_TBAL = find tbal -type f \( -name '*.py' -o -name '*.csv' -o -name '*.toml' \) \
+	        -not -path '*/__pycache__/*' | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1
+
+# notebooks nbval executed (tbal.booktools.nbval_outputs), with the tbal hash they ran on
+NBVAL_OUT := _build/nbval-executed
+
 cache-check:
 	@mkdir -p _build
-	@new=$$(find tbal -type f \( -name '*.py' -o -name '*.csv' -o -name '*.toml' \) \
-	        -not -path '*/__pycache__/*' | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1); \
+	@new=$$($(HASH_TBAL)); \
 	old=$$(cat $(TBAL_HASH) 2>/dev/null || true); \
 	if [ "$$new" != "$$old" ]; then \
 	    if [ -d $(CACHE) ]; then echo "tbal changed: clearing $(CACHE)"; fi; \
@@ -68,7 +75,12 @@ cache-check:
 # by the build, which then stops with its error.
 NOTEBOOKS := $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | LC_ALL=C sort)
 
+# Chapters that nbval has just executed with the same tbal go into the cache as they are
+# (matched by the hash of their code, so an edited chapter still runs again).
 execute: $(STAMP) cache-check
+	@if [ -f $(NBVAL_OUT)/.tbal-hash ] && [ "$$(cat $(NBVAL_OUT)/.tbal-hash)" = "$$($(HASH_TBAL))" ]; then \
+	    $(BIN)/python -m tbal.booktools.nbval_outputs $(NBVAL_OUT) $(CACHE); \
+	fi; rm -rf $(NBVAL_OUT)
 	@yes | JUPYTERCACHE=$(CACHE) $(BIN)/jcache notebook add $(NOTEBOOKS) >/dev/null
 	env -u MPLBACKEND JUPYTERCACHE=$(CACHE) $(BIN)/jcache project execute \
 	    --executor local-parallel --timeout 600 --verbosity WARNING
@@ -81,7 +93,10 @@ unit: $(STAMP)
 	$(BIN)/python -m pytest tests/ -m "not browser" -n 2
 
 notebooks: $(STAMP)
-	$(BIN)/python -m pytest --nbval-lax --nbval-current-env -p no:cacheprovider -n 2 --dist loadfile book/
+	@rm -rf $(NBVAL_OUT)
+	$(BIN)/python -m pytest --nbval-lax --nbval-current-env -p no:cacheprovider -n 2 --dist loadfile \
+	    -p tbal.booktools.nbval_outputs --nbval-save-executed $(NBVAL_OUT) book/
+	@mkdir -p $(NBVAL_OUT) && $(HASH_TBAL) > $(NBVAL_OUT)/.tbal-hash
 
 # the browser test fails (rather than skips) here if the build or chromium is missing
 browser: $(STAMP)

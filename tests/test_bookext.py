@@ -44,6 +44,7 @@ def test_setup_registers_the_handler():
     meta = sphinxext.setup(App())
     assert calls == [("html-page-context", sphinxext.dedupe_scripts, 900),
                      ("build-finished", sphinxext.executed_sources, 500),
+                     ("build-finished", sphinxext.redirect_icon, 500),
                      ("config-inited", sphinxext.repository_buttons, 500)]
     assert meta["parallel_read_safe"] and meta["parallel_write_safe"]
 
@@ -89,3 +90,22 @@ def test_repository_buttons_only_when_the_repository_is_known(monkeypatch):
     sphinxext.repository_buttons(None, cfg)
     assert cfg.html_theme_options["home_page_in_navbar"]
     assert cfg.html_theme_options["repository_url"] == "https://example.org/tbal"
+
+
+def test_the_root_redirect_gets_the_site_icon(tmp_path):
+    (tmp_path / "_static").mkdir()
+    (tmp_path / "_static" / "favicon.svg").write_text("<svg/>")
+    page = tmp_path / "index.html"
+    page.write_text('<meta http-equiv="Refresh" content="0; url=book/intro.html" />\n')
+
+    class Builder:
+        format = "html"
+
+    class App:
+        outdir = str(tmp_path)
+        builder = Builder()
+
+    sphinxext.redirect_icon(App(), None)
+    sphinxext.redirect_icon(App(), None)  # once only
+    text = page.read_text()
+    assert text.count('rel="icon"') == 1 and "Refresh" in text

@@ -29,8 +29,8 @@ from pathlib import Path
 from typing import Mapping
 from typing import Any
 
-__all__ = ["dedupe_scripts", "executed_sources", "repository_options", "repository_buttons",
-           "setup"]
+__all__ = ["dedupe_scripts", "executed_sources", "redirect_icon", "repository_options",
+           "repository_buttons", "setup"]
 
 
 def _key(script: Any) -> tuple:
@@ -94,6 +94,32 @@ def executed_sources(app: Any, exception: Exception | None) -> None:
             shutil.copyfile(notebook, target)
 
 
+def redirect_icon(app: Any, exception: Exception | None) -> None:
+    """Give the book's root redirect page the site icon.
+
+    Jupyter Book writes ``index.html`` as a bare redirect to the first page; without
+    an icon link a browser asks the server for ``/favicon.ico`` and logs a 404 when
+    the request outlives the redirect.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application (``app.outdir`` is the HTML output folder).
+    exception : Exception or None
+        The build's exception; nothing is changed after a failed build.
+    """
+    if exception is not None or getattr(app.builder, "format", "") != "html":
+        return
+    outdir = Path(app.outdir)
+    page, icon = outdir / "index.html", outdir / "_static" / "favicon.svg"
+    if not (page.is_file() and icon.is_file()):
+        return
+    text = page.read_text(encoding="utf-8")
+    if 'http-equiv="Refresh"' in text and 'rel="icon"' not in text:
+        page.write_text('<link rel="icon" href="_static/favicon.svg" type="image/svg+xml" />\n'
+                        + text, encoding="utf-8")
+
+
 def repository_options(environ: Mapping[str, str]) -> dict[str, Any]:
     """The theme options that show the repository, issue and edit buttons, if a repository is known.
 
@@ -152,5 +178,6 @@ def setup(app: Any) -> dict:
     """
     app.connect("html-page-context", dedupe_scripts, priority=900)
     app.connect("build-finished", executed_sources)
+    app.connect("build-finished", redirect_icon)
     app.connect("config-inited", repository_buttons)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
