@@ -2,7 +2,9 @@
 
 R1 §I specifies an operational wind of 10, 31, 40 and 54 knots at sea level,
 5,000, 10,000 and 20,000 ft, fitted by ``v = 0.8794 (h + 350)^0.415`` knots,
-and a survival wind of 1.3 times the operational one.
+and a survival wind of 1.3 times the operational one.  :func:`design_winds`
+gives the pair a design is sized for: R1's profile at the design altitude, or
+a site's own winds.
 """
 
 from __future__ import annotations
@@ -23,6 +25,9 @@ __all__ = [
     "survival_wind_fps",
     "TabulatedWind",
     "LinearTurn",
+    "R1_PROFILE",
+    "DesignWinds",
+    "design_winds",
 ]
 
 #: survival wind / operational wind (R1 §I).
@@ -261,3 +266,124 @@ class LinearTurn:
         h = np.asarray(altitude_ft, dtype=float)
         return self.turn_rad * (h / self.top_altitude_ft - 1.0)
 
+
+
+#: :attr:`DesignWinds.source` of winds taken from R1's design profile.
+R1_PROFILE: str = "r1_profile"
+
+
+@dataclass(frozen=True)
+class DesignWinds:
+    """The survival and operational winds a design is sized for, and where they come from.
+
+    Attributes
+    ----------
+    altitude_ft : float
+        Design altitude the winds blow at, ft.
+    survival_kt, operational_kt : float
+        Survival wind (sizes the tether and the App. II weights) and operational
+        wind (sets the cable profile), knots.
+    source : str
+        :data:`R1_PROFILE` (both from R1's §I profile at the altitude), ``"given"``
+        (both given), ``"survival given"`` or ``"operational given"`` (the other
+        one from R1's ratio :data:`SURVIVAL_FACTOR`).
+    """
+
+    altitude_ft: float
+    survival_kt: float
+    operational_kt: float
+    source: str
+
+    @property
+    def from_r1_profile(self) -> bool:
+        """True when both winds are R1's design profile at the altitude."""
+        return self.source == R1_PROFILE
+
+    @property
+    def profile_scale(self) -> float:
+        """Operational wind over R1's operational wind at the altitude (1 for R1's profile).
+
+        The cable of a system hangs in R1's operational profile scaled by this
+        factor, so the wind at the balloon is the operational wind.
+        """
+        if self.from_r1_profile:
+            return 1.0
+        return self.operational_kt / float(operational_wind_knots(self.altitude_ft))
+
+    def describe(self) -> str:
+        """One line: both winds and their source.
+
+        Returns
+        -------
+        str
+        """
+        where = {
+            R1_PROFILE: f"R1 §I design profile at {self.altitude_ft:,.0f} ft",
+            "given": "given",
+            "survival given": (f"survival given, operational = survival / {SURVIVAL_FACTOR:g} "
+                               "(R1 §I)"),
+            "operational given": (f"operational given, survival = {SURVIVAL_FACTOR:g} × "
+                                  "operational (R1 §I)"),
+        }[self.source]
+        return (f"survival {self.survival_kt:.4g} kt, operational {self.operational_kt:.4g} kt "
+                f"({where})")
+
+
+def _wind_kt(value: object, name: str) -> float:
+    try:
+        v = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a finite number of knots in (0, inf) kt; "
+                         f"got {value!r}") from None
+    if not (np.isfinite(v) and v > 0.0):
+        raise ValueError(f"{name} must be a finite number of knots in (0, inf) kt; got {v:g} kt")
+    return v
+
+
+def design_winds(altitude_ft: float, survival_wind_kt: float | None = None,
+                 operational_wind_kt: float | None = None) -> DesignWinds:
+    """The design winds at an altitude: R1's profile unless a site's winds are given.
+
+    With neither wind given both come from R1 §I at ``altitude_ft``
+    (:func:`survival_wind_knots`, :func:`operational_wind_knots`), exactly as
+    R1 sizes its systems.  With one given, the other follows R1's ratio,
+    survival = :data:`SURVIVAL_FACTOR` × operational.
+
+    Parameters
+    ----------
+    altitude_ft : float
+        Design altitude, ft (above −350 ft).
+    survival_wind_kt : float, optional
+        Survival wind at the balloon, knots, finite and > 0.
+    operational_wind_kt : float, optional
+        Operational wind at the balloon, knots, finite and > 0, at most the survival wind.
+
+    Returns
+    -------
+    DesignWinds
+
+    Raises
+    ------
+    ValueError
+        For a wind that is not a finite number > 0 kt, or a survival wind below
+        the operational one (naming the argument).
+    """
+    h = float(check_array(altitude_ft, "altitude_ft", _MIN_ALT_FT, _MAX_ALT_FT, lo_open=True,
+                          unit="ft"))
+    if survival_wind_kt is None and operational_wind_kt is None:
+        return DesignWinds(h, float(survival_wind_knots(h)), float(operational_wind_knots(h)),
+                           R1_PROFILE)
+    s = None if survival_wind_kt is None else _wind_kt(survival_wind_kt, "survival_wind_kt")
+    o = None if operational_wind_kt is None else _wind_kt(operational_wind_kt,
+                                                          "operational_wind_kt")
+    if s is None:
+        assert o is not None
+        return DesignWinds(h, SURVIVAL_FACTOR * o, o, "operational given")
+    if o is None:
+        return DesignWinds(h, s, s / SURVIVAL_FACTOR, "survival given")
+    if s < o:
+        raise ValueError(
+            f"survival_wind_kt = {s:g} kt is below operational_wind_kt = {o:g} kt: the survival "
+            f"wind must be at least the operational one (R1 §I uses survival = "
+            f"{SURVIVAL_FACTOR:g} × operational)")
+    return DesignWinds(h, s, o, "given")

@@ -30,7 +30,11 @@ _SYSTEM_FLAGS = {
     "tether_kind": "system.tether_kind",
     "operating_time_hr": "system.operating_time_hr",
     "amgal_shortfall": "system.amgal_shortfall",
+    "survival_wind_kt": "system.survival_wind_kt",
+    "operational_wind_kt": "system.operational_wind_kt",
 }
+#: the design-wind fields of an ``r1_system`` deck (the flags of the same names set them).
+_WIND_FIELDS = ("survival_wind_kt", "operational_wind_kt")
 
 
 def _add_system_flags(p: argparse.ArgumentParser, volume: bool = True) -> None:
@@ -44,6 +48,42 @@ def _add_system_flags(p: argparse.ArgumentParser, volume: bool = True) -> None:
     p.add_argument("--operating-time-hr", type=float, help="time at altitude, hr")
     p.add_argument("--amgal-shortfall", type=float,
                    help="fraction a listed Amgal size may fall short of SF × T (R1: 0.05)")
+
+
+def _add_wind_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--survival-wind-kt", type=float,
+                   help="site survival wind at the balloon, knots, > 0 (sizes the tether and "
+                   "the weights; default R1's profile at the design altitude, or 1.3 × "
+                   "--operational-wind-kt)")
+    p.add_argument("--operational-wind-kt", type=float,
+                   help="site operational wind at the balloon, knots, > 0 and at most the "
+                   "survival wind (sets the cable; default R1's profile at the design altitude, "
+                   "or --survival-wind-kt / 1.3)")
+
+
+def _design_winds(args: argparse.Namespace, base: dict, altitude_ft: float):
+    """The design winds of a command: its flags, else its deck's fields, else R1's profile."""
+    from .. import wind
+
+    given, names = {}, {}
+    for name in _WIND_FIELDS:
+        flag = getattr(args, name, None)
+        given[name] = flag if flag is not None else base.get(name)
+        names[name] = ("--" + name.replace("_", "-") if flag is not None
+                       else f"system.{name}")
+    try:
+        return wind.design_winds(altitude_ft, **given)
+    except ValueError as exc:
+        text = str(exc)
+        for name in _WIND_FIELDS:
+            text = text.replace(name, names[name])
+        raise ValueError(text) from None
+
+
+def _wind_rows(winds) -> list[tuple[str, str]]:
+    return [("survival_wind_kt", f"{winds.survival_kt:.6g}"),
+            ("operational_wind_kt", f"{winds.operational_kt:.6g}"),
+            ("wind_source", winds.source)]
 
 
 def report_checks(command: str, reasons: Sequence[str], notes: Sequence[str],
@@ -126,7 +166,9 @@ def _cmd_system(args: argparse.Namespace, out: IO[str]) -> int:
     from .. import sizing
 
     case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
-    summary = sizing.system(**case.section("system"), solve_cable=not args.no_cable)
+    values = case.section("system")
+    _design_winds(args, values, values["altitude_ft"])  # the flag or field named on bad winds
+    summary = sizing.system(**values, solve_cable=not args.no_cable)
     if args.format == "table":
         emit(system_frame(summary), "table", out)
     else:
@@ -152,6 +194,10 @@ def _cmd_weight(args: argparse.Namespace, out: IO[str]) -> int:
     sys_values = case.section("system")
     keep = ("shape", "volume_ft3", "payload_lb", "altitude_ft", "operating_time_hr")
     kwargs = {k: sys_values[k] for k in keep if k in sys_values}
+    if args.wind_knots is not None and args.survival_wind_kt is not None:
+        raise ValueError("--wind-knots and --survival-wind-kt both set the design wind: give one")
+    winds = _design_winds(args, sys_values, sys_values["altitude_ft"])
+    kwargs["wind_knots"] = winds.survival_kt
     if args.wind_knots is not None:
         kwargs["wind_knots"] = args.wind_knots
     if args.alpha_deg is not None:
@@ -165,6 +211,8 @@ def _cmd_weight(args: argparse.Namespace, out: IO[str]) -> int:
             raise ValueError(f"{flag}: {exc}") from None
         raise
     frame = wb.to_frame().reset_index()
+    if args.wind_knots is None:
+        frame = _weight_wind_rows(frame, winds)
     emit(frame, args.format, out)
     from .. import atmosphere
     from ..balloon import shapes
@@ -180,6 +228,21 @@ def _cmd_weight(args: argparse.Namespace, out: IO[str]) -> int:
             f"{float(wb.total_lb):,.0f} lb balloon weight plus the {float(wb.payload_lb):,.0f} "
             f"lb payload")
     return report_checks("weight", reasons, wb.extrapolation, args.strict)
+
+
+def _weight_wind_rows(frame: pd.DataFrame, winds) -> pd.DataFrame:
+    """The weight table with the operational wind and the winds' source after VELOCITY."""
+    import pandas as pd
+
+    cols = list(frame.columns)
+    extra = pd.DataFrame([
+        dict(zip(cols, ("OPWIND", "operational wind (not used by App. II)", "knots",
+                        winds.operational_kt))),
+        dict(zip(cols, ("WINDSRC", "source of the design winds", "", winds.source))),
+    ])
+    at = int(frame.index[frame[cols[0]] == "VELOCITY"][0]) + 1 if "VELOCITY" in set(
+        frame[cols[0]]) else len(frame)
+    return pd.concat([frame.iloc[:at], extra, frame.iloc[at:]], ignore_index=True)
 
 
 # ----------------------------------------------------------------------------- size
@@ -205,6 +268,10 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
         raise ValueError(f"missing {', '.join(missing)} (or give --case)")
     shortfall = args.amgal_shortfall if args.amgal_shortfall is not None else base.get(
         "amgal_shortfall", 0.0)
+    for h in altitudes:  # bad winds refused before any sizing, naming the flag or field
+        _design_winds(args, base, float(h))
+    winds = {n: getattr(args, n) if getattr(args, n) is not None else base.get(n)
+             for n in _WIND_FIELDS}
     rows = []
     grid = [(h, p) for h in altitudes for p in payloads]
     estimated: list[str] = []
@@ -215,6 +282,7 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
             r = sizing.size(
                 shape, float(h), float(p), tether_kind, excess_buoyancy=args.excess_buoyancy,
                 amgal_shortfall=shortfall, tether_strength_lb=args.tether_strength_lb,
+                **winds,
             )
             v, note, feas, extra = r.volume_ft3, "; ".join(r.reasons), r.feasible, r.extrapolated
             where = f"{float(h):g} ft, {float(p):g} lb: "
@@ -226,9 +294,12 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
             v, note, feas, extra = float("nan"), str(exc), False, False
         row = dict(zip(_SIZE_COLUMNS, (shape, tether_kind, float(h), float(p),
                                        args.excess_buoyancy, v, feas, extra, note)))
+        dw = _design_winds(args, base, float(h))
+        row.update(survival_wind_kt=dw.survival_kt, operational_wind_kt=dw.operational_kt,
+                   wind_source=dw.source)
         if args.dynamics:
             row.update(_size_dynamics(shape, float(h), float(p), tether_kind, v, shortfall,
-                                      estimated))
+                                      estimated, winds))
         rows.append(row)
     frame = pd.DataFrame(rows)
     if not frame["note"].any():
@@ -244,7 +315,7 @@ _SIZE_COLUMNS = ("shape", "tether_kind", "altitude_ft", "payload_lb", "excess_bu
 
 
 def _size_dynamics(shape: str, h: float, p: float, tether_kind: str, volume: float,
-                   shortfall: float, estimated: list[str]) -> dict:
+                   shortfall: float, estimated: list[str], winds: dict) -> dict:
     """``--dynamics``: the sized system's verdicts at its operational and survival winds."""
     import math
 
@@ -253,7 +324,7 @@ def _size_dynamics(shape: str, h: float, p: float, tether_kind: str, volume: flo
 
     if not math.isfinite(volume):
         return {"dynamics_note": "no sized volume"}
-    summ = sizing.system(shape, volume, h, p, tether_kind, amgal_shortfall=shortfall)
+    summ = sizing.system(shape, volume, h, p, tether_kind, amgal_shortfall=shortfall, **winds)
     cols = dynamics_columns(summ)
     built = cols.pop("_built")
     if built is not None:
@@ -294,7 +365,9 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
         case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
         summary = sizing.system(**case.section("system"), solve_cable=False)
         scale = float(getattr(args, "wind_scale", 1.0))
-        v = scale * aero.design_wind_knots(summary.altitude_ft, args.wind)
+        dw = summary.winds  # the deck's site winds, or R1's profile
+        site = dw.survival_kt if args.wind == "survival" else dw.operational_kt
+        v = scale * site
         try:
             loads = aero.loads(summary.shape, summary.volume_ft3, summary.altitude_ft, args.wind,
                                wind_knots=v)
@@ -307,6 +380,8 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
             "lift_lb": summary.net_static_lift_lb + float(loads.lift_lb),
             "drag_lb": float(loads.drag_lb),
             "extrapolation": loads.extrapolation,
+            "profile_scale": site / float(aero.design_wind_knots(summary.altitude_ft, args.wind)),
+            "winds": dw,
         }
         if summary.tether is None and args.breaking_strength_lb is None:
             raise ValueError(f"{case.name}: {'; '.join(summary.issues)}")
@@ -354,6 +429,7 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
     sf = (args.safety_factor if args.safety_factor is not None
           else sizing_rules.safety_factor(kind))
     top = float(inputs["top_altitude_ft"])
+    scale = scale * float(inputs.get("profile_scale", 1.0))  # a deck's site wind at the balloon
     if args.step_ft is not None and not args.step_ft > 0:
         raise ValueError(f"--step-ft must be > 0 ft; got {args.step_ft:g}")
     try:
@@ -383,7 +459,7 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
         ("balloon altitude", f"{top:.6g}", "ft"),
         ("top lift L_N", f"{inputs['lift_lb']:.6g}", "lb"),
         ("top drag D", f"{inputs['drag_lb']:.6g}", "lb"),
-        ("wind", f"{args.wind} x {scale:g}", ""),
+        ("wind", f"{args.wind} x {args.wind_scale:g}", ""),
         ("cable length", f"{sol.length_ft:.6g}", "ft"),
         ("downwind excursion", f"{sol.downwind_ft:.6g}", "ft"),
         ("bottom angle from vertical", f"{sol.bottom_angle_deg:.4g}", "deg"),
@@ -392,6 +468,8 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
         ("cable weight", f"{sol.tether_weight_lb:.6g}", "lb"),
         ("reached the ground", str(sol.reached_ground), ""),
     ]
+    if "winds" in inputs:
+        rows.append(("design winds", inputs["winds"].describe(), ""))
     if sol.horizontal_at_ft is not None:
         rows.append(("turns horizontal at", f"{sol.horizontal_at_ft:.6g}", "ft"))
     rows.append(("feasible", str(sol.feasible), ""))
@@ -457,7 +535,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         _cmd_weight,
     )
     _add_system_flags(p)
-    p.add_argument("--wind-knots", type=float, help="design wind, knots (default: R1 survival)")
+    _add_wind_flags(p)
+    p.add_argument("--wind-knots", type=float,
+                   help="design wind, knots (the same as --survival-wind-kt; default: R1 survival)")
     p.add_argument("--alpha-deg", type=float, help="angle of attack, deg (default: trim)")
     _add_strict(p)
 
@@ -471,6 +551,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         _cmd_system,
     )
     _add_system_flags(p)
+    _add_wind_flags(p)
     p.add_argument("--no-cable", action="store_true", help="skip the cable profile")
     _add_strict(p)
 
@@ -478,7 +559,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         sub, "size",
         "minimum static volume: the smallest balloon that floats its tether (R1 Figs 37-41)",
         "tbal size --shape bj --altitude-ft 5000 10000 20000 --payload-lb 1000 --tether-kind nolaro\n"
-        "tbal size --case r1_bj_46k_nolaro --excess-buoyancy 0.1",
+        "tbal size --case r1_bj_46k_nolaro --excess-buoyancy 0.1\n"
+        "tbal size --shape bj --altitude-ft 1000 --payload-lb 1000 --tether-kind nolaro "
+        "--survival-wind-kt 60   # a site's own wind",
         _cmd_size,
     )
     add_case_options(p, _KINDS)
@@ -491,6 +574,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--amgal-shortfall", type=float, help="as for 'tbal system'")
     p.add_argument("--tether-strength-lb", type=float,
                    help="hold the tether at the Amgal size of this strength, lb")
+    _add_wind_flags(p)
     p.add_argument("--dynamics", action="store_true",
                    help="add the sized system's stability verdicts at its operational and "
                    "survival winds (built from its geometry: estimated inputs)")

@@ -86,6 +86,10 @@ def _r1_schema() -> Schema:
               help="time at altitude (battery sizing)"),
         Field("amgal_shortfall", required=False, lo=0.0, hi=0.1,
               help="fraction a listed Amgal size may fall short of SF x T"),
+        Field("survival_wind_kt", "kt", required=False, lo=0.0, lo_open=True,
+              help="site survival wind at the balloon (default R1's profile at the altitude)"),
+        Field("operational_wind_kt", "kt", required=False, lo=0.0, lo_open=True,
+              help="site operational wind at the balloon (default R1's profile at the altitude)"),
     )
     from . import tethered_balloon as tb
 

@@ -7,6 +7,10 @@ and inflated empennage for the Vee) less the balloon weight of R1 App. II
 and the payload.  The survival wind (1.3 × operational) sizes the tether:
 NOLARO to a breaking strength of 2.0 × the survival tension (any strength,
 R1 Table IX), Amgal-Monitor to the next listed size at 1.5 × (R1 Table XI).
+The winds are R1's design profile at the design altitude unless a site's own
+are given (``survival_wind_kt``, ``operational_wind_kt``; :func:`tbal.wind.design_winds`):
+the survival wind then sizes the tether and the App. II weights, the
+operational one the cable of the sized system.
 
 The static solution of R1 Figs 37-41 sets the net static lift against the
 weight of a vertical tether from sea level to the design altitude, both as
@@ -31,6 +35,7 @@ from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
 from .. import aero, atmosphere
+from .. import wind as r1_wind
 from ..cable import tethers
 from .summaries import SystemSummary, system
 from ..balloon.shapes import get as get_shape
@@ -75,6 +80,8 @@ class StaticSolution:
     tether_weight_lb : ndarray
         Weight of a vertical tether from sea level to the design altitude, lb
         (``inf`` where no construction is strong enough).
+    winds : tbal.wind.DesignWinds
+        The design winds (the survival one loads the tether).
     """
 
     shape: str
@@ -89,6 +96,7 @@ class StaticSolution:
     required_breaking_strength_lb: np.ndarray
     breaking_strength_lb: np.ndarray
     tether_weight_lb: np.ndarray
+    winds: r1_wind.DesignWinds
 
     @property
     def excess_buoyancy(self) -> np.ndarray:
@@ -119,14 +127,15 @@ class StaticSolution:
 
 
 def _curves(shape: str, volumes: np.ndarray, altitude_ft: float, payload_lb: float,
-            tether_kind: str, shortfall: float) -> dict[str, np.ndarray]:
+            tether_kind: str, shortfall: float, survival_wind_kt: float
+            ) -> dict[str, np.ndarray]:
     s = get_shape(shape)
-    wb = balloon_weight(s, volumes, payload_lb, altitude_ft)
+    wb = balloon_weight(s, volumes, payload_lb, altitude_ft, wind_knots=survival_wind_kt)
     g = s.geometry(volumes, altitude_ft)
     gross = np.asarray(s.helium_volume_ft3(g)) * float(
         atmosphere.helium_unit_lift(altitude_ft, HELIUM_PURITY))
     l_s = gross - np.asarray(wb.total_lb) - payload_lb
-    surv = aero.loads(s.name, volumes, altitude_ft, "survival")
+    surv = aero.loads(s.name, volumes, altitude_ft, "survival", wind_knots=survival_wind_kt)
     t_s = np.hypot(l_s + surv.lift_lb, surv.drag_lb)
     req = safety_factor(tether_kind) * t_s
     strength, _, wt = sized_tether(tether_kind, req, shortfall)
@@ -145,6 +154,8 @@ def static_solution(
     volumes_ft3: ArrayLike | None = None,
     *,
     amgal_shortfall: float = 0.0,
+    survival_wind_kt: float | None = None,
+    operational_wind_kt: float | None = None,
 ) -> StaticSolution:
     """Net static lift and vertical tether weight against volume (R1 Figs 37-41).
 
@@ -162,6 +173,9 @@ def static_solution(
         Hull volumes, ft³ (> 0); default 400 volumes from 20,000 to 800,000 ft³.
     amgal_shortfall : float
         As :func:`system`.
+    survival_wind_kt, operational_wind_kt : float, optional
+        Design winds at the balloon, knots; None: R1's profile at the altitude
+        (:func:`tbal.wind.design_winds`).  The survival wind loads the tether.
 
     Returns
     -------
@@ -172,13 +186,14 @@ def static_solution(
     v = (np.linspace(20_000.0, 800_000.0, 400) if volumes_ft3 is None
          else np.atleast_1d(check_array(volumes_ft3, "volumes_ft3", 0.0, np.inf, lo_open=True,
                                         unit="ft³")))
-    c = _curves(shape, v, h, pay, kind, short)
+    winds = r1_wind.design_winds(h, survival_wind_kt, operational_wind_kt)
+    c = _curves(shape, v, h, pay, kind, short, winds.survival_kt)
     return StaticSolution(
         shape=get_shape(shape).name, tether_kind=kind, altitude_ft=h, payload_lb=pay,
         volume_ft3=v, gross_static_lift_lb=c["gross"], balloon_weight_lb=c["wb"],
         net_static_lift_lb=c["ls"], tension_survival_lb=c["t"],
         required_breaking_strength_lb=c["req"], breaking_strength_lb=c["bs"],
-        tether_weight_lb=c["wt"],
+        tether_weight_lb=c["wt"], winds=winds,
     )
 
 
@@ -192,6 +207,8 @@ def minimum_static_volume(
     volume_range_ft3: tuple[float, float] = _VOLUME_RANGE,
     amgal_shortfall: float = 0.0,
     tether_strength_lb: float | None = None,
+    survival_wind_kt: float | None = None,
+    operational_wind_kt: float | None = None,
 ) -> float:
     """Smallest hull volume whose net static lift carries its vertical tether.
 
@@ -215,6 +232,8 @@ def minimum_static_volume(
         Hold the tether fixed at the Amgal size of this strength (lb) instead
         of sizing it from the survival tension (R1 §VI: "the minimum size
         possible with a 1/4-inch rope").
+    survival_wind_kt, operational_wind_kt : float, optional
+        As :func:`static_solution`.
 
     Returns
     -------
@@ -233,6 +252,8 @@ def minimum_static_volume(
     kind = tether_kind_checked(tether_kind)
     h, pay, short = design_inputs(altitude_ft, payload_lb, amgal_shortfall)
     ex = check_range(excess_buoyancy, "excess_buoyancy", 0.0, 0.499)
+    dw = r1_wind.design_winds(h, survival_wind_kt, operational_wind_kt)
+    v_s = dw.survival_kt
     lo, hi = (float(x) for x in volume_range_ft3)
     if not 0.0 < lo < hi:
         raise ValueError(f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
@@ -246,7 +267,7 @@ def minimum_static_volume(
         fixed_wt = t.weight_lb_per_ft * h
 
     def margin(v: np.ndarray) -> np.ndarray:
-        c = _curves(shape, np.atleast_1d(np.asarray(v, dtype=float)), h, pay, kind, short)
+        c = _curves(shape, np.atleast_1d(np.asarray(v, dtype=float)), h, pay, kind, short, v_s)
         wt = c["wt"] if fixed_wt is None else np.full_like(c["wt"], fixed_wt)
         lifted = c["gross"] - c["ls"] + wt
         with np.errstate(invalid="ignore"):
@@ -268,7 +289,8 @@ def minimum_static_volume(
         raise ValueError(
             f"no static solution{what} for {shape} at {h:,.0f} ft (payload_lb = {pay:,.6g} lb) "
             f"with {kind} tether "
-            f"between {lo:,.0f} and {hi:,.0f} ft³: at every volume the net static lift falls "
+            + ("" if dw.from_r1_profile else f"in a {v_s:.4g} kt survival wind ")
+            + f"between {lo:,.0f} and {hi:,.0f} ft³: at every volume the net static lift falls "
             f"short of the vertical tether's weight, or no tether is strong enough"
         )
     i = int(ok[0])  # >= 1: the margin is negative at grid[0] (checked above)
@@ -297,6 +319,8 @@ class SizingResult:
         The checks that system fails (tether strength, operational cable).
     extrapolation : tuple of str
         The models used beyond R1's data.
+    winds : tbal.wind.DesignWinds
+        The design winds the system was sized for and whether they are R1's profile.
     """
 
     shape: str
@@ -308,6 +332,7 @@ class SizingResult:
     system: SystemSummary
     reasons: tuple[str, ...]
     extrapolation: tuple[str, ...]
+    winds: r1_wind.DesignWinds
 
     @property
     def feasible(self) -> bool:
@@ -329,6 +354,8 @@ def size(
     excess_buoyancy: float = 0.0,
     amgal_shortfall: float = 0.0,
     tether_strength_lb: float | None = None,
+    survival_wind_kt: float | None = None,
+    operational_wind_kt: float | None = None,
 ) -> SizingResult:
     """Minimum static volume and the checks of the system it gives.
 
@@ -344,6 +371,11 @@ def size(
         Tether construction.
     excess_buoyancy, amgal_shortfall, tether_strength_lb
         As :func:`minimum_static_volume`.
+    survival_wind_kt, operational_wind_kt : float, optional
+        The site's design winds at the balloon, knots (finite, > 0, survival ≥
+        operational); None: R1's design profile at the altitude, one given: the
+        other by R1's 1.3 ratio (:func:`tbal.wind.design_winds`).  The survival
+        wind sizes the tether and the weights, the operational one the cable.
 
     Returns
     -------
@@ -354,11 +386,12 @@ def size(
     ValueError
         As :func:`minimum_static_volume` (no static solution).
     """
+    winds = dict(survival_wind_kt=survival_wind_kt, operational_wind_kt=operational_wind_kt)
     v = minimum_static_volume(shape, altitude_ft, payload_lb, tether_kind,
                               excess_buoyancy=excess_buoyancy, amgal_shortfall=amgal_shortfall,
-                              tether_strength_lb=tether_strength_lb)
+                              tether_strength_lb=tether_strength_lb, **winds)
     summ = system(shape, v + _XTOL_FT3, altitude_ft, payload_lb, tether_kind,
-                  amgal_shortfall=amgal_shortfall)
+                  amgal_shortfall=amgal_shortfall, **winds)
     reasons = list(summ.issues)
     if tether_strength_lb is not None:
         # the tether is held at a given size: its static weight is the sizing criterion
@@ -372,7 +405,8 @@ def size(
     return SizingResult(
         shape=summ.shape, tether_kind=summ.tether_kind, altitude_ft=summ.altitude_ft,
         payload_lb=summ.payload_lb, excess_buoyancy=float(excess_buoyancy), volume_ft3=v,
-        system=summ, reasons=tuple(reasons), extrapolation=summ.extrapolation)
+        system=summ, reasons=tuple(reasons), extrapolation=summ.extrapolation,
+        winds=summ.winds)
 
 
 def _first_crossing(x: np.ndarray, y: np.ndarray) -> float:
@@ -421,7 +455,7 @@ def amgal_size_ranges(
     h, pay, short = design_inputs(altitude_ft, payload_lb, amgal_shortfall)
     lo, hi = volume_range_ft3
     grid = np.geomspace(lo, hi, 1500)
-    c = _curves(shape, grid, h, pay, "amgal", short)
+    c = _curves(shape, grid, h, pay, "amgal", short, r1_wind.design_winds(h).survival_kt)
     sizes = tethers.amgal_sizes()
     # SF x T and L_S are smooth and increasing in volume: invert them on the grid
     need = c["req"] * (1.0 - short)

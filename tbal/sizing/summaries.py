@@ -5,8 +5,11 @@ payload and a tether construction.  Its no-wind *net static lift* is the
 gross lift of the helium (97 % purity; the hull only for single hulls, hull
 and inflated empennage for the Vee) less the balloon weight of R1 App. II
 and the payload.  The survival wind (1.3 × operational) sizes the tether
-(:func:`tbal.sizing.rules.sized_tether`); the operational wind sets the cable
-profile.  R1's *excess static buoyancy* is the free lift over the total weight
+(:func:`tbal.sizing.rules.sized_tether`) and the App. II weights; the operational
+wind sets the cable profile.  Both are R1's design profile at the design altitude
+unless a site's winds are given (:func:`tbal.wind.design_winds`); the cable then
+hangs in R1's operational profile scaled to the given operational wind at the
+balloon.  R1's *excess static buoyancy* is the free lift over the total weight
 lifted, ``(L_S − W_tether) / (W_B + P + W_tether)``.
 """
 
@@ -20,6 +23,7 @@ import pandas as pd
 from numpy.typing import ArrayLike
 
 from .. import aero, atmosphere, cable
+from .. import wind as r1_wind
 from ..cable import tethers
 from ..balloon.shapes import get as get_shape
 from .rules import design_inputs, safety_factor, sized_tether, tether_kind_checked
@@ -71,6 +75,8 @@ class SystemSummary:
     extrapolation : tuple of str
         Why the trim, coefficients or weights rely on extrapolation beyond
         R1's data (empty when they do not).
+    winds : tbal.wind.DesignWinds
+        The survival and operational winds used and whether they are R1's profile.
     """
 
     shape: str
@@ -97,6 +103,7 @@ class SystemSummary:
     weights: WeightBreakdown = field(repr=False)
     issues: tuple[str, ...] = ()
     extrapolation: tuple[str, ...] = ()
+    winds: r1_wind.DesignWinds | None = None
 
     @property
     def feasible(self) -> bool:
@@ -122,7 +129,8 @@ class SystemSummary:
             One row; columns named as the ``r1_table_xii.csv`` columns, plus
             the cable results ``cable_length_ft``, ``cable_downwind_ft``,
             ``cable_bottom_angle_deg``, ``cable_bottom_tension_lb``,
-            ``cable_weight_lb``.
+            ``cable_weight_lb``, then the design winds ``survival_wind_kt``,
+            ``operational_wind_kt`` and ``wind_source`` (:attr:`tbal.wind.DesignWinds.source`).
         """
         t = self.tether
         row: dict[str, Any] = {
@@ -153,6 +161,10 @@ class SystemSummary:
                            ("cable_bottom_tension_lb", "bottom_tension_lb"),
                            ("cable_weight_lb", "tether_weight_lb")):
             row[name] = float(getattr(c, attr)) if c is not None else np.nan
+        w = self.winds
+        row["survival_wind_kt"] = w.survival_kt if w is not None else np.nan
+        row["operational_wind_kt"] = w.operational_kt if w is not None else np.nan
+        row["wind_source"] = w.source if w is not None else ""
         return pd.DataFrame([row])
 
 
@@ -166,6 +178,8 @@ def system(
     operating_time_hr: float | None = None,
     amgal_shortfall: float = 0.0,
     solve_cable: bool = True,
+    survival_wind_kt: float | None = None,
+    operational_wind_kt: float | None = None,
 ) -> SystemSummary:
     """Design one balloon/cable system (an R1 Table XII row and its cable).
 
@@ -189,6 +203,10 @@ def system(
         SF × T (R1's own selections fall up to 2.7 % short; 0 is the strict rule).
     solve_cable : bool
         Solve the operational cable profile with :func:`tbal.cable.solve`.
+    survival_wind_kt, operational_wind_kt : float, optional
+        The site's design winds at the balloon, knots (finite, > 0, survival ≥
+        operational); None: R1's design profile at ``altitude_ft``, one given:
+        the other by R1's 1.3 ratio (:func:`tbal.wind.design_winds`).
 
     Returns
     -------
@@ -211,15 +229,16 @@ def system(
     if vol <= 0.0:
         raise ValueError(f"volume_ft3 must be > 0 ft³, got {vol!r}")
     h, pay, short = design_inputs(altitude_ft, payload_lb, amgal_shortfall)
+    winds = r1_wind.design_winds(h, survival_wind_kt, operational_wind_kt)
     kw = {} if operating_time_hr is None else {"operating_time_hr": operating_time_hr}
-    wb = balloon_weight(s, vol, pay, h, **kw)
+    wb = balloon_weight(s, vol, pay, h, wind_knots=winds.survival_kt, **kw)
     g = s.geometry(vol, h)
     he_vol = float(s.helium_volume_ft3(g))
     gross = he_vol * float(atmosphere.helium_unit_lift(h, HELIUM_PURITY))
     w_b = float(wb.total_lb)
     l_s = gross - w_b - pay
-    surv = aero.loads(s.name, vol, h, "survival")
-    oper = aero.loads(s.name, vol, h, "operational")
+    surv = aero.loads(s.name, vol, h, "survival", wind_knots=winds.survival_kt)
+    oper = aero.loads(s.name, vol, h, "operational", wind_knots=winds.operational_kt)
     if l_s <= 0.0:
         raise ValueError(
             f"no net static lift: the {vol:,.0f} ft³ {s.name} lifts {gross:,.0f} lb gross at "
@@ -254,7 +273,8 @@ def system(
         )
     sol = None
     if solve_cable and tether is not None and ln_o > 0.0 and h > 0.0:  # no cable at 0 ft
-        sol = cable.solve(tether, h, ln_o, float(oper.drag_lb), safety_factor=sf)
+        sol = cable.solve(tether, h, ln_o, float(oper.drag_lb), safety_factor=sf,
+                          wind_fps=_cable_wind(winds))
         issues.extend(f"operational cable: {r}" for r in sol.reasons)
     notes = surv.extrapolation + oper.extrapolation + wb.extrapolation
     if tether is not None and kind == "nolaro" and tethers.nolaro_rule_for(req) != "r1":
@@ -270,8 +290,16 @@ def system(
         total_lift_operational_lb=ln_o, tension_operational_lb=t_o,
         safety_factor=sf, required_breaking_strength_lb=req, tether=tether,
         vertical_tether_weight_lb=w_t, excess_buoyancy=float(excess), cable=sol,
-        weights=wb, issues=tuple(issues), extrapolation=notes,
+        weights=wb, issues=tuple(issues), extrapolation=notes, winds=winds,
     )
+
+
+def _cable_wind(winds: r1_wind.DesignWinds):
+    """The cable's wind profile: R1's operational one, scaled to a given operational wind."""
+    if winds.from_r1_profile:
+        return None  # tbal.cable's default, R1's operational profile
+    scale = winds.profile_scale
+    return lambda h: scale * r1_wind.operational_wind_fps(h)
 
 
 def systems(
@@ -283,6 +311,8 @@ def systems(
     *,
     amgal_shortfall: float = 0.0,
     solve_cable: bool = True,
+    survival_wind_kt: float | None = None,
+    operational_wind_kt: float | None = None,
 ) -> pd.DataFrame:
     """Many designs of one shape at once, with the batch cable solver.
 
@@ -303,13 +333,16 @@ def systems(
     solve_cable : bool
         Solve the operational cables with :func:`tbal.cable.solve_many`
         (only for designs that have a tether and positive total lift).
+    survival_wind_kt, operational_wind_kt : float, optional
+        As :func:`system`.
 
     Returns
     -------
     pandas.DataFrame
         One row per design: the Table XII columns, ``excess_buoyancy``,
-        ``feasible`` (the checks of :func:`system`), ``extrapolated`` and the
-        cable end values (NaN where no cable was solved).
+        ``feasible`` (the checks of :func:`system`), ``extrapolated``, the
+        cable end values (NaN where no cable was solved) and the design winds
+        ``survival_wind_kt``, ``operational_wind_kt``, ``wind_source``.
     """
     s = get_shape(shape)
     kind = tether_kind_checked(tether_kind)
@@ -318,13 +351,14 @@ def systems(
     vol = check_array(volume_ft3, "volume_ft3", 0.0, np.inf, lo_open=True, unit="ft³")
     pay = check_array(payload_lb, "payload_lb", 0.0, np.inf, unit="lb")
     vol, pay = (np.ravel(a) for a in np.broadcast_arrays(vol, pay))
-    wb = balloon_weight(s, vol, pay, h)
+    winds = r1_wind.design_winds(h, survival_wind_kt, operational_wind_kt)
+    wb = balloon_weight(s, vol, pay, h, wind_knots=winds.survival_kt)
     g = s.geometry(vol, h)
     gross = np.asarray(s.helium_volume_ft3(g)) * float(atmosphere.helium_unit_lift(h, HELIUM_PURITY))
     w_b = np.asarray(wb.total_lb)
     l_s = gross - w_b - pay
-    surv = aero.loads(s.name, vol, h, "survival")
-    oper = aero.loads(s.name, vol, h, "operational")
+    surv = aero.loads(s.name, vol, h, "survival", wind_knots=winds.survival_kt)
+    oper = aero.loads(s.name, vol, h, "operational", wind_knots=winds.operational_kt)
     ln_s = l_s + surv.lift_lb
     t_s = np.hypot(ln_s, surv.drag_lb)
     ln_o = l_s + oper.lift_lb
@@ -356,7 +390,7 @@ def systems(
         tl = [tethers.Tether(name=kind, breaking_strength_lb=float(strength[i]),
                              diameter_ft=float(dia[i]), weight_lb_per_ft=float(wt[i]))
               for i in idx]
-        batch = cable.solve_many(tl, h, ln_o[idx], oper.drag_lb[idx])
+        batch = cable.solve_many(tl, h, ln_o[idx], oper.drag_lb[idx], wind_fps=_cable_wind(winds))
         df.loc[idx, "cable_length_ft"] = batch.length_ft
         df.loc[idx, "cable_downwind_ft"] = batch.downwind_ft
         df.loc[idx, "cable_bottom_angle_deg"] = batch.bottom_angle_deg
@@ -375,4 +409,7 @@ def systems(
     df["extrapolated"] = bool(surv.extrapolation or oper.extrapolation or wb.extrapolation)
     df.insert(0, "shape", s.name)
     df.insert(1, "altitude_ft", h)
+    df["survival_wind_kt"] = winds.survival_kt
+    df["operational_wind_kt"] = winds.operational_kt
+    df["wind_source"] = winds.source
     return df

@@ -72,7 +72,8 @@ def r1_system_design(case_name_or_system: str | SystemSummary, *, n_links: int |
     :func:`tbal.balloon.body.default_layout`, the App. II weight W_B as the structure
     (centred on the envelope surface, R1 §III), the payload at the confluence point, the
     sized tether, as long as R1's operational cable from sea level to the design altitude
-    (:func:`tbal.cable.solve`), R1's operational wind profile (§I) and 97 % helium.  R1
+    (:func:`tbal.cable.solve`), R1's operational wind profile (§I; scaled to the system's
+    operational wind at the balloon when it was sized for a site's winds) and 97 % helium.  R1
     gives no bridle: C is placed by the moment balance at R1's operational trim angle
     (R1 Table VI and its trim law, :func:`tbal.aero.trim_angle_deg`), 1.2 maximum
     diameters below the axis.
@@ -109,7 +110,9 @@ def r1_system_design(case_name_or_system: str | SystemSummary, *, n_links: int |
     top = h + max(2000.0, 0.2 * h)
     alts = np.unique(np.concatenate([np.linspace(0.0, min(1000.0, h), 21),
                                      np.linspace(min(1000.0, h), top, 200)]))
-    wind = TabulatedWind(tuple(alts), tuple(float(v) for v in r1_wind.operational_wind_fps(alts)))
+    scale = 1.0 if summ.winds is None else summ.winds.profile_scale  # a site's operational wind
+    wind = TabulatedWind(tuple(alts),
+                         tuple(scale * float(v) for v in r1_wind.operational_wind_fps(alts)))
     links = max(3, int(np.ceil(length / R1_LINK_LENGTH_FT))) if n_links is None else n_links
     est = "estimated"
     sources = (
@@ -120,7 +123,10 @@ def r1_system_design(case_name_or_system: str | SystemSummary, *, n_links: int |
         ("tether_length_ft", est, "R1 §V operational cable from sea level (tbal.cable.solve)"),
         ("tether_weight_lb_per_ft", est, f"R1 §VI sized tether: {summ.tether.name}"),
         ("tether_diameter_ft", est, f"R1 §VI sized tether: {summ.tether.name}"),
-        ("wind", "printed", "R1 §I operational wind profile (tbal.wind.operational_wind_fps)"),
+        ("wind", "printed", "R1 §I operational wind profile (tbal.wind.operational_wind_fps)")
+        if scale == 1.0 else
+        ("wind", "given", f"R1 §I operational wind profile scaled by {scale:.4g} to the given "
+                          f"{summ.winds.operational_kt:.4g} kt at the balloon"),
     )
     return BalloonDesign(
         shape=summ.shape, volume_ft3=float(summ.volume_ft3),
