@@ -94,10 +94,14 @@ def extrapolation_notes(
     out = ias[(ias < m.ias_min_knots - tol) | (ias > m.ias_max_knots + tol)]
     if alpha_deg is None:
         if out.size:
+            held = ""
+            if m.alpha_inf_bounded and float(out.max()) > m.ias_max_knots + tol:
+                held = (f"; above {m.ias_max_knots:.4g} knots with its high-speed trim held at "
+                        f"0° (the two Table VI trims fit {m.alpha_inf_deg:.3g}°)")
             notes.append(
                 f"trim angle extrapolated by the moment-balance model: indicated airspeed "
                 f"{_span(out)} knots outside R1 Table VI's {m.ias_min_knots:.4g} to "
-                f"{m.ias_max_knots:.4g} knots ({m.shape} trims)")
+                f"{m.ias_max_knots:.4g} knots ({m.shape} trims){held}")
         a = np.atleast_1d(np.asarray(trim_angle_deg(name, altitude_ft, condition, wind_knots)))
     else:
         a = np.atleast_1d(np.asarray(alpha_deg, dtype=float))

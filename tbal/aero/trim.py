@@ -5,13 +5,33 @@ airspeed alone (R1 Fig. 24), interpolated linearly in the Table VI points.
 
 Beyond the Table VI points (below 10 knots IAS or above 51 knots for the BJ,
 outside 35-45.6 knots for the Vee) the trim comes from a pitching-moment
-balance: a static restoring moment ``K (α − α₀)`` against an aerodynamic moment
-``q C (α∞ − α)`` gives ``α = (α₀ V_c² + α∞ V²) / (V² + V_c²)`` with ``V`` the
-indicated airspeed (q ∝ V²) and ``V_c² ∝ K / C``.  Its three constants are a
-least-squares fit to the BJ's ten trims (residuals below 0.12°); the Vee's two
-trims fix its α₀ and α∞ with the BJ's ``V_c``.  The model is shifted to pass
-through the last tabulated point, so the trim is continuous and unchanged
-inside the table.  The coefficient lines and parabola are likewise used beyond
+balance about the confluence point, linearised in α (the static trim of a
+tethered aerostat, Rajani, Pant & Sudhakar 2010, *J. Aircraft* 47(5); the
+same balance :func:`tbal.tethered.estimates.confluence_for_trim` solves): a
+static restoring moment ``K (α − α₀)`` against an aerodynamic moment
+``q C (α∞ − α)`` gives
+
+    (T1)   α(V) = (α₀ V_c² + α∞ V²) / (V² + V_c²),
+
+with ``V`` the indicated airspeed (q ∝ V²), ``V_c² ∝ K / C``, α₀ the calm-air
+trim and α∞ the trim where the aerodynamic moment dominates.  Its three
+constants are a least-squares fit to the BJ's ten trims (residuals below
+0.12°); the Vee's two trims fix its α₀ and α∞ with the BJ's ``V_c``.  Below
+the first tabulated point (T1) is shifted to pass through it.  Above the last
+one (T1) is used with α∞ no lower than 0°, so that a balloon flying nose-up
+on its lift never trims nose-down however strong the wind: the BJ's α∞
+(16.7°) is kept and (T1) shifted to the last point; the Vee's two trims give
+α∞ = −8.7° (its trim falls from 9.9° to 5.7° between them, faster than the
+1/V² that any balance (T1) with α∞ ≥ 0 allows), so above 45.6 knots its trim
+follows (T1) with α∞ = 0 and α₀ set by the last point,
+``α = α_last (V_last² + V_c²) / (V² + V_c²)``: positive, falling towards 0°,
+continuous at the table's edge (:meth:`TrimModel.above_table_deg`).  R1
+ascribes the Vee's falling trim to the bungee links of its aft suspension
+(§II.3), which no rigid-body balance models: the Vee built from its geometry
+(:mod:`tbal.tethered.r1_geometry`) trims *higher* in a stronger wind, so it
+is no model of R1's Vee beyond the table either, and every Vee trim outside
+Table VI remains an estimate.  Inside the table the trim is the table's,
+unchanged.  The coefficient lines and parabola are likewise used beyond
 their fitted angles, inside :data:`ALPHA_ENVELOPE_DEG`.  Every result that
 relies on either extrapolation says so (:func:`extrapolation_notes`,
 ``AeroLoads.extrapolated``).
@@ -146,6 +166,37 @@ class TrimModel:
     ias_min_knots: float
     ias_max_knots: float
 
+    @property
+    def alpha_inf_bounded(self) -> bool:
+        """True when the fitted α∞ is negative, so above the table α∞ is held at 0° (the Vee)."""
+        return self.alpha_inf_deg < 0.0
+
+    def above_table_deg(self, ias_knots: ArrayLike, alpha_last_deg: float) -> np.ndarray:
+        """The trim above the last tabulated airspeed: (T1) with α∞ ≥ 0, through the last point.
+
+        With the fitted α∞ ≥ 0, (T1) shifted by the last point's residual; with
+        a negative fitted α∞ (the Vee), (T1) with α∞ = 0 and α₀ fixed by the last
+        point, ``α_last (V_last² + V_c²) / (V² + V_c²)``, which lies in
+        (0, α_last] for every V ≥ V_last.
+
+        Parameters
+        ----------
+        ias_knots : float or array_like
+            Indicated airspeed, knots (≥ :attr:`ias_max_knots`).
+        alpha_last_deg : float
+            Trim at :attr:`ias_max_knots` (the last Table VI point), deg.
+
+        Returns
+        -------
+        ndarray
+            Trim angle, deg.
+        """
+        if not self.alpha_inf_bounded:
+            return self.model_deg(ias_knots) + (alpha_last_deg - self.model_deg(self.ias_max_knots))
+        v2 = np.asarray(ias_knots, dtype=float) ** 2
+        c2 = self.v_c_knots**2
+        return alpha_last_deg * (self.ias_max_knots**2 + c2) / (v2 + c2)
+
     def model_deg(self, ias_knots: ArrayLike) -> np.ndarray:
         """The moment-balance trim at an indicated airspeed (not anchored to the table).
 
@@ -234,9 +285,12 @@ def trim_angle_deg(
     """Equilibrium angle of attack at a design wind (R1 Table VI / Fig. 24).
 
     Inside the tabulated indicated airspeeds the Table VI points are
-    interpolated linearly; beyond them the moment-balance model of
-    :func:`trim_model` is used, shifted to the last tabulated point (flagged
-    by :func:`extrapolation_notes`).
+    interpolated linearly; beyond them the moment-balance law (T1) of
+    :func:`trim_model` (Rajani, Pant & Sudhakar 2010, linearised; module
+    notes) is used, continuous at the table's edges: below the table shifted
+    to the first point, above it with α∞ ≥ 0 through the last point
+    (:meth:`TrimModel.above_table_deg`), so the trim stays positive at any
+    airspeed.  Either is an estimate, flagged by :func:`extrapolation_notes`.
 
     Parameters
     ----------
@@ -261,9 +315,8 @@ def trim_angle_deg(
     xs, ys = pts["ias_knots"].to_numpy(), pts["alpha_deg"].to_numpy()
     alpha = np.interp(ias, xs, ys)
     lo_fix = ys[0] - m.model_deg(xs[0])
-    hi_fix = ys[-1] - m.model_deg(xs[-1])
     alpha = np.where(ias < xs[0], m.model_deg(ias) + lo_fix, alpha)
-    alpha = np.where(ias > xs[-1], m.model_deg(ias) + hi_fix, alpha)
+    alpha = np.where(ias > xs[-1], m.above_table_deg(ias, float(ys[-1])), alpha)
     return scalar_or_array(alpha, ias)
 
 
