@@ -298,8 +298,10 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
         row.update(survival_wind_kt=dw.survival_kt, operational_wind_kt=dw.operational_kt,
                    wind_source=dw.source)
         if args.dynamics:
-            row.update(_size_dynamics(shape, float(h), float(p), tether_kind, v, shortfall,
-                                      estimated, winds))
+            dyn = _size_dynamics(shape, float(h), float(p), tether_kind, v, shortfall,
+                                 estimated, winds)
+            # the design winds keep their names; the map's winds at C get a prefix
+            row.update({("dynamics_" + k if k in row else k): x for k, x in dyn.items()})
         rows.append(row)
     frame = pd.DataFrame(rows)
     if not frame["note"].any():

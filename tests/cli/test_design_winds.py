@@ -134,3 +134,13 @@ def test_cable_of_a_deck_with_site_winds_hangs_in_them():
         return float(line.split()[2])
 
     assert downwind(site) > downwind(base)
+
+
+def test_size_dynamics_keeps_the_design_winds_beside_the_maps_winds():
+    code, out, err = call(*SIZE, "--survival-wind-kt", "40", "--dynamics", "--format", "json")
+    assert code == 0, err
+    row = json.loads(out)[0]
+    assert row["survival_wind_kt"] == 40.0 and row["wind_source"] == "survival given"
+    # the stability map's winds at the built balloon's C, from the scaled profile
+    assert_allclose(row["dynamics_survival_wind_kt"], 40.0, rtol=1e-3)
+    assert row["lateral_survival"] in {"stable", "unstable", "no equilibrium"}
