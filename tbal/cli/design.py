@@ -80,12 +80,6 @@ def _design_winds(args: argparse.Namespace, base: dict, altitude_ft: float):
         raise ValueError(text) from None
 
 
-def _wind_rows(winds) -> list[tuple[str, str]]:
-    return [("survival_wind_kt", f"{winds.survival_kt:.6g}"),
-            ("operational_wind_kt", f"{winds.operational_kt:.6g}"),
-            ("wind_source", winds.source)]
-
-
 def report_checks(command: str, reasons: Sequence[str], notes: Sequence[str],
                   strict: bool) -> int:
     """Print failed checks and extrapolation notes on stderr; the exit status they give.
@@ -539,7 +533,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _add_system_flags(p)
     _add_wind_flags(p)
     p.add_argument("--wind-knots", type=float,
-                   help="design wind, knots (the same as --survival-wind-kt; default: R1 survival)")
+                   help="wind of the weight analysis alone, knots, ≥ 0 (in place of the "
+                   "survival wind; default: the survival wind)")
     p.add_argument("--alpha-deg", type=float, help="angle of attack, deg (default: trim)")
     _add_strict(p)
 
