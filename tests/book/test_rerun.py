@@ -9,11 +9,11 @@ import pytest
 
 from tbal.booktools import rerun
 
-PARAMETERS = """altitude_ft = 5000.0  # float altitude
+PARAMETERS = """altitude_ft = 5000.0  # [ft] float altitude
 n_links = 3
 show_table = True
 label = "published"
-volumes_ft3 = [46000.0, 80000.0]
+volumes_ft3 = [46000.0, 80000.0]  # [ft³]
 """
 
 
@@ -47,25 +47,44 @@ def test_parameters_read_the_tagged_cell(chapter):
     assert params["altitude_ft"].default == 5000.0 and params["altitude_ft"].type_name == "float"
     assert params["n_links"].type_name == "int"
     assert params["volumes_ft3"].default == [46000.0, 80000.0]
-    assert "float altitude" in params["altitude_ft"].help
+    assert params["altitude_ft"].help == "float altitude" and params["altitude_ft"].unit == "ft"
+    assert params["n_links"].unit is None  # declares none
     frame = rerun.parameters_frame(chapter)
     assert list(frame.columns) == ["name", "type", "default", "unit", "help"]
     rows = frame.set_index("name")
-    assert rows.loc["altitude_ft", "unit"] == "ft" and "float altitude" in rows.loc["altitude_ft", "help"]
-    assert rows.loc["volumes_ft3", "unit"] == "ft³"
+    assert rows.loc["altitude_ft", "unit"] == "ft" and rows.loc["altitude_ft", "help"] == "float altitude"
+    assert rows.loc["volumes_ft3", "unit"] == "ft³" and rows.loc["n_links", "unit"] == ""
     assert all(rows["help"])  # a description from the name when there is no comment
 
 
-@pytest.mark.parametrize("name, unit, text", [
-    ("reader_altitude_ft", "ft", "reader altitude, ft"),
-    ("wind_knots", "knots", "wind, knots"),
-    ("helium_purity", "", "helium purity"),
-    ("volumes_ft3", "ft³", "volumes, ft³"),
-    ("step_s", "s", "step, s"),
+@pytest.mark.parametrize("comment, unit, text", [
+    ("[lb·ft/rad] connector stiffness", "lb·ft/rad", "connector stiffness"),
+    ("[slug·ft²]", "slug·ft²", ""),
+    ("[-] runs, 1..5", "", "runs, 1..5"),
+    ("  [ ft ]  altitude ", "ft", "altitude"),
+    ("altitude in ft [R1]", None, "altitude in ft [R1]"),
+    ("", None, ""),
 ])
-def test_parameter_units_and_descriptions_come_from_the_name(name, unit, text):
-    assert rerun.unit_of(name) == unit
-    assert rerun.describe(name) == text
+def test_units_are_the_declared_ones(comment, unit, text):
+    assert rerun.declared_unit(comment) == (unit, text)
+
+
+def test_a_name_gives_only_the_description():
+    assert rerun.describe("k2_lb_ft_rad") == "k2 lb ft rad"
+
+
+@pytest.mark.parametrize("source, value", [
+    ("250.0", 250.0), ("[1, 2]", [1, 2]), ("None", None), ("5.0 / 3.0", 5.0 / 3.0),
+    ("-2 * 3 + 1", -5.0),
+])
+def test_defaults_are_literals_or_plain_arithmetic(source, value):
+    assert rerun.default_value(source) == value
+
+
+@pytest.mark.parametrize("source", ["open('x')", "2 ** 1000", "1 / 0", "x + 1", "[1, 2"])
+def test_other_defaults_are_refused(source):
+    with pytest.raises(ValueError, match="not a literal or arithmetic"):
+        rerun.default_value(source)
 
 
 def test_rerun_refuses_a_file_as_output_folder(chapter, tmp_path):
