@@ -26,12 +26,14 @@ from __future__ import annotations
 
 import contextlib
 import os
+import signal
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 import pandas as pd
 
+from . import rerun_output as output
 from .chapter_inputs import (
     Parameter,
     book_dir,
@@ -64,6 +66,7 @@ __all__ = [
     "to_html",
     "rerun",
     "KERNEL_ARGUMENTS",
+    "MAX_TIMEOUT_S",
 ]
 
 
@@ -108,6 +111,9 @@ class RerunResult:
 #: the user (the cells' outputs and errors are in the notebook as before).
 KERNEL_ARGUMENTS: tuple[str, ...] = ("--IPKernelApp.log_level=ERROR",)
 
+#: the longest per-cell timeout :func:`rerun` takes, s (about 11.6 days).
+MAX_TIMEOUT_S = 1e6
+
 @contextlib.contextmanager
 def _kernel_env():
     """Without ``MPLBACKEND`` (e.g. Agg from a test run) the kernel shows its figures inline."""
@@ -119,6 +125,69 @@ def _kernel_env():
             os.environ["MPLBACKEND"] = saved
 
 
+def _quiet_kernel_manager() -> type:
+    """A kernel manager whose kernels write their standard error nowhere.
+
+    The kernel's own log (e.g. the zmq error it logs when the rerun stops
+    under it) would otherwise reach the user's terminal; the cells' outputs
+    and errors travel over zmq into the notebook, unaffected.
+    """
+    import subprocess
+
+    from jupyter_client import AsyncKernelManager
+
+    class QuietKernelManager(AsyncKernelManager):
+        async def start_kernel(self, **kw: Any) -> None:
+            kw.setdefault("stderr", subprocess.DEVNULL)
+            await super().start_kernel(**kw)
+
+    return QuietKernelManager
+
+
+def _whole_seconds(timeout_s: float) -> int:
+    """A timeout as nbclient counts it: whole seconds, rounded up."""
+    import math
+
+    return int(math.ceil(timeout_s))
+
+
+@contextlib.contextmanager
+def _papermill_log_quiet():
+    """Keep papermill's and nbclient's log (e.g. a timeout's notice) off standard error.
+
+    What it reports is raised as the run's error instead; without a handler of
+    its own the ``papermill`` logger would print through Python's last-resort handler.
+    """
+    import logging
+
+    logger = logging.getLogger("papermill")
+    handler = logging.NullHandler()
+    logger.addHandler(handler)
+    saved = logger.propagate
+    logger.propagate = False
+    try:
+        yield
+    finally:
+        logger.propagate = saved
+        logger.removeHandler(handler)
+
+
+def _failure_reason(exc: BaseException, timeout_s: float) -> str:
+    """What a failed execution raised, in one line."""
+    import papermill
+    from nbclient.exceptions import CellTimeoutError, DeadKernelError
+
+    if isinstance(exc, papermill.PapermillExecutionError):
+        return f"cell {exc.exec_count} raised {exc.ename}: {exc.evalue}"
+    if isinstance(exc, CellTimeoutError):
+        whole = _whole_seconds(timeout_s)
+        rounded = "" if whole == timeout_s else f" ({timeout_s:g} s rounded up to whole seconds)"
+        return f"a cell ran longer than the timeout of {whole} s{rounded}"
+    if isinstance(exc, DeadKernelError):
+        return "the kernel died"
+    return f"{type(exc).__name__}: {exc}"
+
+
 def rerun(
     chapter: str | Path,
     values: Mapping[str, Any] | None = None,
@@ -127,8 +196,18 @@ def rerun(
     html: bool = True,
     kernel_name: str = "python3",
     timeout_s: float = 600.0,
+    note: Callable[[str], None] | None = None,
 ) -> RerunResult:
     """Execute a chapter with new parameter values.
+
+    The outputs are exclusive and atomic (:mod:`tbal.booktools.rerun_output`):
+    the run holds a lock on ``<output_dir>/<stem>.*`` (a second rerun of the
+    chapter into the same folder is refused), executes into a hidden staging
+    folder and renames the notebook and page onto their final names only
+    when both are complete. A run that fails or is interrupted writes nothing
+    under the final names: what was executed is kept as
+    ``<stem>.failed.ipynb``, marked failed; a successful run removes such a
+    file of an earlier attempt.
 
     Parameters
     ----------
@@ -143,7 +222,11 @@ def rerun(
     kernel_name : str
         Jupyter kernel to run the chapter in.
     timeout_s : float
-        Longest time one cell may run, s.
+        Longest time one cell may run, s, in (0, 1e6]; counted in whole
+        seconds (a fraction is rounded up).
+    note : callable, optional
+        Called with a one-line notice (a lock of an earlier, killed rerun
+        taken over); ignored by default.
 
     Returns
     -------
@@ -155,34 +238,79 @@ def rerun(
     ------
     ValueError
         If a parameter name is unknown or a value has the wrong type, the
-        timeout is not positive, or ``output_dir`` exists and is not a folder
+        timeout is out of range, or ``output_dir`` exists and is not a folder
         (nothing is executed then).
-    papermill.PapermillExecutionError
-        If a cell of the chapter raises; the executed notebook up to that cell
-        is written all the same.
+    tbal.booktools.rerun_output.OutputBusyError
+        If another rerun is writing the same outputs (a ValueError).
+    tbal.booktools.rerun_output.RerunFailed
+        If a cell raises, a cell runs out of time or the kernel dies; its
+        ``kept`` names the partly executed notebook.
+    tbal.booktools.rerun_output.RerunInterrupted
+        On SIGINT (a KeyboardInterrupt) or a :class:`~tbal.booktools.rerun_output.Terminated`
+        raised by a SIGTERM handler; its ``kept`` as above.
     """
     import papermill
 
     from ..validation import check_array
 
-    check_array(timeout_s, "timeout_s", 0.0, lo_open=True, unit="s")
+    check_array(timeout_s, "timeout_s", 0.0, MAX_TIMEOUT_S, lo_open=True, unit="s")
     path = find_chapter(chapter)
     converted = check_parameters(path, dict(values or {}))
     out_dir = Path(output_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise ValueError(f"output folder {out_dir} exists and is not a folder; give another one")
     out_dir.mkdir(parents=True, exist_ok=True)
-    notebook = out_dir / f"{path.stem}.ipynb"
-    with _kernel_env():
-        papermill.execute_notebook(
-            str(path),
-            str(notebook),
-            parameters=converted,
-            kernel_name=kernel_name,
-            progress_bar=enabled(),
-            cwd=str(path.parent),
-            execution_timeout=timeout_s,
-            extra_arguments=list(KERNEL_ARGUMENTS),
-        )
-    page = to_html(notebook, out_dir / f"{path.stem}.html") if html else None
+    stem = path.stem
+    notebook = out_dir / f"{stem}.ipynb"
+    page = out_dir / f"{stem}.html" if html else None
+    with output.exclusive(out_dir, stem) as stale, output.staging(out_dir, stem) as stage:
+        if stale is not None and note is not None:
+            note(f"took over the lock on {out_dir} left by rerun process {stale}, "
+                 "which ended without releasing it")
+        staged = stage / notebook.name
+        try:
+            with _kernel_env(), _papermill_log_quiet():
+                papermill.execute_notebook(
+                    str(path),
+                    str(staged),
+                    parameters=converted,
+                    kernel_name=kernel_name,
+                    progress_bar=enabled(),
+                    cwd=str(path.parent),
+                    execution_timeout=_whole_seconds(timeout_s),
+                    extra_arguments=list(KERNEL_ARGUMENTS),
+                    kernel_manager_class=_quiet_kernel_manager(),
+                )
+            _record_output_path(staged, notebook)
+            files = {}
+            if page is not None:
+                files[to_html(staged, stage / page.name)] = page
+            files[staged] = notebook
+        except KeyboardInterrupt as exc:
+            with output.signals_deferred():
+                signum = getattr(exc, "signum", signal.SIGINT)
+                kept = output.keep_failed(staged, out_dir, stem,
+                                          f"interrupted by {signal.Signals(signum).name}",
+                                          unfinished_cell_failed=True)
+            raise output.RerunInterrupted(signum, notebook, kept) from None
+        except Exception as exc:
+            with output.signals_deferred():
+                reason = _failure_reason(exc, timeout_s)
+                kept = output.keep_failed(
+                    staged, out_dir, stem, reason,
+                    unfinished_cell_failed=not isinstance(exc, papermill.PapermillExecutionError))
+            raise output.RerunFailed(reason, notebook, kept) from exc
+        with output.signals_deferred():
+            output.publish(files)
+            with contextlib.suppress(FileNotFoundError):
+                output.failed_path(out_dir, stem).unlink()
     return RerunResult(path, notebook, page, converted)
+
+
+def _record_output_path(staged: Path, final: Path) -> None:
+    """Name the final path, not the staging one, in papermill's metadata."""
+    import nbformat
+
+    nb = nbformat.read(str(staged), as_version=4)
+    nb.metadata.setdefault("papermill", {})["output_path"] = str(final)
+    nbformat.write(nb, str(staged))

@@ -230,4 +230,5 @@ def test_cli_reports_a_failing_cell(tmp_path, capsys):
                      "--no-html"], out=io.StringIO())
     err = capsys.readouterr().err
     assert code == 1 and "ValueError: limit_ft too high" in err
-    assert (tmp_path / "o" / "fails.ipynb").is_file()  # the partial notebook is kept
+    assert not (tmp_path / "o" / "fails.ipynb").exists()  # nothing under the final name
+    assert (tmp_path / "o" / "fails.failed.ipynb").is_file()  # the partial notebook, marked
