@@ -268,6 +268,7 @@ def rerun(
             note(f"took over the lock on {out_dir} left by rerun process {stale}, "
                  "which ended without releasing it")
         staged = stage / notebook.name
+        executed = False  # every cell ran; what fails after that is the page or a rename
         try:
             with _kernel_env(), _papermill_log_quiet():
                 papermill.execute_notebook(
@@ -281,6 +282,7 @@ def rerun(
                     extra_arguments=list(KERNEL_ARGUMENTS),
                     kernel_manager_class=_quiet_kernel_manager(),
                 )
+            executed = True
             _record_output_path(staged, notebook)
             files = {}
             if page is not None:
@@ -291,14 +293,15 @@ def rerun(
                 signum = getattr(exc, "signum", signal.SIGINT)
                 kept = output.keep_failed(staged, out_dir, stem,
                                           f"interrupted by {signal.Signals(signum).name}",
-                                          unfinished_cell_failed=True)
+                                          unfinished_cell_failed=not executed)
             raise output.RerunInterrupted(signum, notebook, kept) from None
         except Exception as exc:
             with output.signals_deferred():
                 reason = _failure_reason(exc, timeout_s)
                 kept = output.keep_failed(
                     staged, out_dir, stem, reason,
-                    unfinished_cell_failed=not isinstance(exc, papermill.PapermillExecutionError))
+                    unfinished_cell_failed=not (executed or isinstance(
+                        exc, papermill.PapermillExecutionError)))
             raise output.RerunFailed(reason, notebook, kept) from exc
         with output.signals_deferred():
             output.publish(files)

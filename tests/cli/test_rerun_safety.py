@@ -214,3 +214,20 @@ def test_timeout_takes_scientific_notation(chapter, tmp_path, capsys):
                        "--timeout-s", "1.5e1")
     assert code == 0 and capsys.readouterr().err == ""
     assert (tmp_path / "out" / "quick.ipynb").is_file()
+
+
+def test_a_failing_page_leaves_neither_file(chapter, tmp_path, monkeypatch):
+    from tbal.booktools import rerun
+
+    def broken_page(notebook, html):
+        Path(html).write_text("half a page")
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(rerun, "to_html", broken_page)
+    out = tmp_path / "out"
+    with pytest.raises(rerun_output.RerunFailed, match="No space left") as exc:
+        rerun.rerun(chapter, {}, out)
+    assert exc.value.notebook == out / "quick.ipynb" and exc.value.kept == out / "quick.failed.ipynb"
+    assert sorted(p.name for p in out.iterdir()) == ["quick.failed.ipynb"]
+    nb = nbformat.read(exc.value.kept, as_version=4)
+    assert {c.metadata.papermill.status for c in nb.cells[1:]} == {"completed"}  # every cell ran
