@@ -33,6 +33,7 @@ def _notebook(path: Path) -> Path:
     params = nbformat.v4.new_code_cell(
         "marker = ''  # file written when the cell starts\n"
         "sleep_s = 0.0  # [s] how long the cell runs\n"
+        "release = ''  # file the cell waits for after sleeping\n"
         "fail = False  # raise after sleeping\n"
     )
     params.metadata["tags"] = ["parameters"]
@@ -41,6 +42,8 @@ def _notebook(path: Path) -> Path:
         "if marker:\n"
         "    pathlib.Path(marker).write_text('started')\n"
         "time.sleep(sleep_s)\n"
+        "while release and not pathlib.Path(release).exists():\n"
+        "    time.sleep(0.05)\n"
         "if fail:\n"
         "    raise ValueError('the chapter failed\\non two lines')\n"
         "print('sleep_s', sleep_s)"
@@ -85,8 +88,8 @@ def _completed_looking(folder: Path) -> list[str]:
 
 
 def test_a_second_rerun_into_the_same_output_refuses(chapter, tmp_path):
-    out, marker = tmp_path / "out", tmp_path / "started"
-    first = _start(chapter, out, "marker", str(marker), "sleep_s", "3")
+    out, marker, release = tmp_path / "out", tmp_path / "started", tmp_path / "release"
+    first = _start(chapter, out, "marker", str(marker), "sleep_s", "0.5", "release", str(release))
     try:
         _wait_for(marker, first)
         second = subprocess.run(
@@ -94,6 +97,7 @@ def test_a_second_rerun_into_the_same_output_refuses(chapter, tmp_path):
              "-p", "sleep_s", "0"],
             capture_output=True, text=True, timeout=WAIT_S)
     finally:
+        release.write_text("go")  # the first run holds its lock until here
         stdout, stderr = first.communicate(timeout=WAIT_S)
     assert second.returncode == 2 and second.stdout == ""
     lines = second.stderr.strip().splitlines()
@@ -101,7 +105,7 @@ def test_a_second_rerun_into_the_same_output_refuses(chapter, tmp_path):
     assert str(out) in lines[0] and f"another rerun (process {first.pid}) is writing it" in lines[0]
     assert first.returncode == 0, stderr
     nb = nbformat.read(out / "quick.ipynb", as_version=4)
-    assert "sleep_s 3.0" in "".join(o.get("text", "") for o in nb.cells[-1].outputs)
+    assert "sleep_s 0.5" in "".join(o.get("text", "") for o in nb.cells[-1].outputs)
     assert sorted(p.name for p in out.iterdir()) == ["quick.ipynb"]  # lock and staging removed
 
 
