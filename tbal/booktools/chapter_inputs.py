@@ -162,14 +162,26 @@ def parameters(chapter: str | Path) -> dict[str, Parameter]:
     Raises
     ------
     ValueError
-        If the notebook has no cell tagged ``parameters``.
+        If the notebook has no cell tagged ``parameters``, or that cell
+        assigns a name papermill's parser does not find (papermill could not
+        set it; the message names the line), or is not valid Python.
     """
+    import logging
+
     import papermill
 
     path = find_chapter(chapter)
-    found = papermill.inspect_notebook(str(path))
-    if not found and not _has_parameters_cell(path):
+    logger = logging.getLogger("papermill")
+    level = logger.level
+    logger.setLevel(logging.ERROR)  # its "Unable to parse line" becomes the error below
+    try:
+        found = papermill.inspect_notebook(str(path))
+    finally:
+        logger.setLevel(level)
+    source = _parameters_source(path)
+    if source is None:
         raise ValueError(f"{path} has no code cell tagged 'parameters'")
+    _check_all_found(path, source, found)
     out = {}
     for name, info in found.items():
         source = str(info.get("default", ""))
@@ -229,11 +241,37 @@ def default_value(source: str) -> Any:
         raise ValueError(f"not a literal or arithmetic on numbers: {source!r}") from None
 
 
-def _has_parameters_cell(path: Path) -> bool:
+def _parameters_source(path: Path) -> str | None:
+    """The source of the first code cell tagged ``parameters``, or None."""
     import nbformat
 
     nb = nbformat.read(path, as_version=4)
-    return any("parameters" in c.get("metadata", {}).get("tags", []) for c in nb.cells)
+    for cell in nb.cells:
+        if cell.get("cell_type") == "code" and "parameters" in cell.get("metadata", {}).get("tags", []):
+            return cell.source
+    return None
+
+
+def _check_all_found(path: Path, source: str, found: Mapping[str, Any]) -> None:
+    """Every name the cell assigns at its top level must be one papermill found."""
+    try:
+        tree = ast.parse(source)
+    except SyntaxError as exc:
+        raise ValueError(f"{path}: the parameters cell is not valid Python "
+                         f"(line {exc.lineno}: {exc.msg})") from None
+    lines = source.splitlines()
+    for node in tree.body:
+        targets = node.targets if isinstance(node, ast.Assign) else (
+            [node.target] if isinstance(node, (ast.AnnAssign, ast.AugAssign)) else [])
+        names = [n.id for t in targets for n in ast.walk(t) if isinstance(n, ast.Name)]
+        missed = [n for n in names if n not in found]
+        if missed:
+            raise ValueError(
+                f"{path}: papermill cannot read line {node.lineno} of the parameters cell "
+                f"({lines[node.lineno - 1].strip()!r}), so it could not set "
+                f"{', '.join(missed)}; write one 'name = value  # [unit] help' per line, "
+                "with no '=' in the comment"
+            )
 
 
 def parameters_frame(chapter: str | Path) -> pd.DataFrame:

@@ -232,3 +232,21 @@ def test_cli_reports_a_failing_cell(tmp_path, capsys):
     assert code == 1 and "ValueError: limit_ft too high" in err
     assert not (tmp_path / "o" / "fails.ipynb").exists()  # nothing under the final name
     assert (tmp_path / "o" / "fails.failed.ipynb").is_file()  # the partial notebook, marked
+
+
+@pytest.mark.parametrize("line", [
+    "heading_deg = 30.0  # [deg] heading at t = 0",
+    "a = b = 1.0",
+    "x, y = 1.0, 2.0",
+])
+def test_a_parameter_papermill_cannot_read_is_an_error(tmp_path, line, caplog):
+    path = _notebook(tmp_path / "unparsed.ipynb", parameters=f"altitude_ft = 5000.0\n{line}\n")
+    with pytest.raises(ValueError, match="papermill cannot read line 2 of the parameters cell"):
+        rerun.parameters(path)
+    assert not [r for r in caplog.records if r.name.startswith("papermill")]
+
+
+def test_a_parameters_cell_that_is_not_python_is_an_error(tmp_path):
+    path = _notebook(tmp_path / "broken.ipynb", parameters="altitude_ft = 5000.0\nif\n")
+    with pytest.raises(ValueError, match="not valid Python"):
+        rerun.parameters(path)
