@@ -156,8 +156,8 @@ def _holder(fd: int) -> int | None:
     return int(text) if text.isdigit() else None
 
 
-def _take(path: Path) -> tuple[int, int | None]:
-    """Lock ``path``; return its descriptor and the id of a dead holder it replaces."""
+def _take(path: Path, target: Path) -> tuple[int, int | None]:
+    """Lock ``path`` (guarding ``target``); return its descriptor and the id of a dead holder."""
     for _ in range(_LOCK_ATTEMPTS):
         fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
         try:
@@ -169,7 +169,7 @@ def _take(path: Path) -> tuple[int, int | None]:
                 raise
             who = f" (process {holder})" if holder else ""
             raise OutputBusyError(
-                f"output {path.parent}: another rerun{who} is writing it; wait for it "
+                f"output {target}: another rerun{who} is writing it; wait for it "
                 "to finish or give another -o/--output-dir"
             ) from None
         try:
@@ -182,7 +182,7 @@ def _take(path: Path) -> tuple[int, int | None]:
             os.pwrite(fd, f"{os.getpid()}\n".encode("ascii"), 0)
             return fd, stale if stale != os.getpid() else None
         os.close(fd)
-    raise OutputBusyError(f"output {path.parent}: other reruns keep taking its lock; try again")
+    raise OutputBusyError(f"output {target}: other reruns keep taking its lock; try again")
 
 
 @contextlib.contextmanager
@@ -208,10 +208,11 @@ def exclusive(out_dir: str | Path, stem: str) -> Iterator[int | None]:
     Raises
     ------
     OutputBusyError
-        If another rerun holds the lock; the message names the folder.
+        If another rerun holds the lock; the message names the notebook
+        ``<out_dir>/<stem>.ipynb`` it guards.
     """
     path = lock_path(out_dir, stem)
-    fd, stale = _take(path)
+    fd, stale = _take(path, Path(out_dir) / f"{stem}.ipynb")
     try:
         for leftover in Path(out_dir).glob(f".{stem}.rerun-*"):
             shutil.rmtree(leftover, ignore_errors=True)

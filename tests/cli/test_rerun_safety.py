@@ -102,7 +102,8 @@ def test_a_second_rerun_into_the_same_output_refuses(chapter, tmp_path):
     assert second.returncode == 2 and second.stdout == ""
     lines = second.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("tbal rerun: error: output ")
-    assert str(out) in lines[0] and f"another rerun (process {first.pid}) is writing it" in lines[0]
+    assert lines[0].startswith(f"tbal rerun: error: output {out / 'quick.ipynb'}: another rerun "
+                               f"(process {first.pid}) is writing it")
     assert first.returncode == 0, stderr
     nb = nbformat.read(out / "quick.ipynb", as_version=4)
     assert "sleep_s 0.5" in "".join(o.get("text", "") for o in nb.cells[-1].outputs)
@@ -190,7 +191,8 @@ def test_a_held_lock_refuses_before_any_kernel_starts(chapter, tmp_path, capsys)
                 pass
     err = capsys.readouterr().err
     assert code == 2 and err == (
-        f"tbal rerun: error: output {out}: another rerun (process {os.getpid()}) is writing it; "
+        f"tbal rerun: error: output {out / 'quick.ipynb'}: another rerun (process {os.getpid()}) "
+        "is writing it; "
         "wait for it to finish or give another -o/--output-dir\n")
     assert list(out.iterdir()) == []  # the lock is released and removed
     with rerun_output.exclusive(out, "quick") as stale:  # and can be taken again
