@@ -239,7 +239,7 @@ def rerun(
     ValueError
         If a parameter name is unknown or a value has the wrong type, the
         timeout is out of range, or ``output_dir`` exists and is not a folder
-        (nothing is executed then).
+        or is the chapter's own folder (nothing is executed then).
     tbal.booktools.rerun_output.OutputBusyError
         If another rerun is writing the same outputs (a ValueError).
     tbal.booktools.rerun_output.RerunFailed
@@ -259,9 +259,12 @@ def rerun(
     out_dir = Path(output_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise ValueError(f"output folder {out_dir} exists and is not a folder; give another one")
-    out_dir.mkdir(parents=True, exist_ok=True)
     stem = path.stem
     notebook = out_dir / f"{stem}.ipynb"
+    if notebook.resolve() == path.resolve():
+        raise ValueError(f"output folder {out_dir} holds the chapter itself, which the rerun "
+                         "would overwrite; give another folder")
+    out_dir.mkdir(parents=True, exist_ok=True)
     page = out_dir / f"{stem}.html" if html else None
     with output.exclusive(out_dir, stem) as stale, output.staging(out_dir, stem) as stage:
         if stale is not None and note is not None:

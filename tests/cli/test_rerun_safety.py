@@ -237,3 +237,11 @@ def test_a_failing_page_leaves_neither_file(chapter, tmp_path, monkeypatch):
     assert sorted(p.name for p in out.iterdir()) == ["quick.failed.ipynb"]
     nb = nbformat.read(exc.value.kept, as_version=4)
     assert {c.metadata.papermill.status for c in nb.cells[1:]} == {"completed"}  # every cell ran
+
+
+def test_a_rerun_never_overwrites_its_own_chapter(chapter, capsys):
+    before = chapter.read_text()
+    code, _ = _main(str(chapter), "-o", str(chapter.parent))
+    err = capsys.readouterr().err
+    assert code == 2 and "holds the chapter itself" in err and err.count("\n") == 1
+    assert chapter.read_text() == before
