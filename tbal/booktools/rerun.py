@@ -1,7 +1,9 @@
 """Rerun a chapter of the book with new inputs.
 
 Every chapter's first code cell is tagged ``parameters`` and holds the inputs
-a reader may change, with units in their names (``altitude_ft = 5000.0``).
+a reader may change, each with its unit declared in its comment
+(``altitude_ft = 5000.0  # [ft] ...``; see :mod:`tbal.booktools.chapter_inputs`,
+whose names this module re-exports).
 :func:`rerun` executes a chapter with papermill, overriding some of them, and
 writes the executed notebook and a standalone HTML page of it (made by
 :func:`tbal.booktools.standalone.to_html`)::
@@ -22,15 +24,29 @@ default takes ``"8000"``, a list default takes ``"[1, 2]"``).
 
 from __future__ import annotations
 
-import ast
 import contextlib
 import os
+import signal
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 import pandas as pd
 
+from . import rerun_output as output
+from .chapter_inputs import (
+    Parameter,
+    book_dir,
+    chapters,
+    check_parameters,
+    coerce,
+    declared_unit,
+    default_value,
+    describe,
+    find_chapter,
+    parameters,
+    parameters_frame,
+)
 from .progress import enabled
 from .standalone import to_html
 
@@ -42,37 +58,16 @@ __all__ = [
     "find_chapter",
     "parameters",
     "parameters_frame",
-    "unit_of",
+    "declared_unit",
+    "default_value",
     "describe",
     "coerce",
     "check_parameters",
     "to_html",
     "rerun",
     "KERNEL_ARGUMENTS",
+    "MAX_TIMEOUT_S",
 ]
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """One entry of a chapter's ``parameters`` cell.
-
-    Parameters
-    ----------
-    name : str
-        Variable name (units in the name, e.g. ``altitude_ft``).
-    default : object
-        The value the cell assigns (a Python literal), or its source text if
-        it is not a literal.
-    type_name : str
-        Type of the default, e.g. ``"float"``, or the annotation papermill infers.
-    help : str
-        The comment after the assignment, if any.
-    """
-
-    name: str
-    default: Any
-    type_name: str
-    help: str = ""
 
 
 @dataclass(frozen=True)
@@ -111,315 +106,13 @@ class RerunResult:
         return pd.DataFrame(rows, columns=["item", "value"])
 
 
-def book_dir() -> Path:
-    """The ``book/`` folder of the checkout ``tbal`` is installed from.
-
-    Returns
-    -------
-    pathlib.Path
-        ``<checkout>/book`` if it exists, else ``./book``.
-    """
-    here = Path(__file__).resolve().parents[2] / "book"
-    return here if here.is_dir() else Path.cwd() / "book"
-
-
-def chapters(root: Path | None = None) -> list[str]:
-    """Every chapter notebook of the book, as names relative to ``book/``.
-
-    Parameters
-    ----------
-    root : pathlib.Path, optional
-        The book folder; :func:`book_dir` by default.
-
-    Returns
-    -------
-    list of str
-        E.g. ``["r1/s1_introduction", "scorecard"]``, sorted.
-    """
-    root = book_dir() if root is None else Path(root)
-    return sorted(
-        p.relative_to(root).with_suffix("").as_posix()
-        for p in root.rglob("*.ipynb")
-        if ".ipynb_checkpoints" not in p.parts and "_build" not in p.parts
-    )
-
-
-def find_chapter(name: str | Path, root: Path | None = None) -> Path:
-    """Resolve a chapter name to its notebook.
-
-    Parameters
-    ----------
-    name : str or pathlib.Path
-        A path to an ``.ipynb`` file, or a chapter name relative to ``book/``
-        with or without the extension (``r1/s1_introduction``,
-        ``book/r1/s1_introduction``), or a file stem that is unique in the book
-        (``s1_introduction``).
-    root : pathlib.Path, optional
-        The book folder; :func:`book_dir` by default.
-
-    Returns
-    -------
-    pathlib.Path
-        The notebook.
-
-    Raises
-    ------
-    FileNotFoundError
-        If no chapter matches; the message lists the chapters.
-    ValueError
-        If a stem matches several chapters.
-    """
-    root = book_dir() if root is None else Path(root)
-    text = str(name)
-    direct = Path(text)
-    candidates = [direct, direct.with_suffix(".ipynb")]
-    rel = text[len("book/"):] if text.startswith("book/") else text
-    candidates += [root / rel, (root / rel).with_suffix(".ipynb")]
-    for c in candidates:
-        if c.suffix == ".ipynb" and c.is_file():
-            return c
-    stem = Path(rel).with_suffix("").name
-    matches = [c for c in chapters(root) if Path(c).name == stem]
-    if len(matches) == 1:
-        return (root / matches[0]).with_suffix(".ipynb")
-    if len(matches) > 1:
-        raise ValueError(f"chapter {text!r} is ambiguous: {matches}")
-    raise FileNotFoundError(
-        f"no chapter {text!r} in {root}; chapters: {', '.join(chapters(root)) or '(none)'}"
-    )
-
-
-def parameters(chapter: str | Path) -> dict[str, Parameter]:
-    """The parameters a chapter declares in its ``parameters`` cell.
-
-    Parameters
-    ----------
-    chapter : str or pathlib.Path
-        Chapter name or notebook path (see :func:`find_chapter`).
-
-    Returns
-    -------
-    dict of str to Parameter
-        In the cell's order.
-
-    Raises
-    ------
-    ValueError
-        If the notebook has no cell tagged ``parameters``.
-    """
-    import papermill
-
-    path = find_chapter(chapter)
-    found = papermill.inspect_notebook(str(path))
-    if not found and not _has_parameters_cell(path):
-        raise ValueError(f"{path} has no code cell tagged 'parameters'")
-    out = {}
-    for name, info in found.items():
-        source = str(info.get("default", ""))
-        try:
-            default = ast.literal_eval(source)
-            type_name = type(default).__name__
-        except (ValueError, SyntaxError):
-            default = source
-            type_name = str(info.get("inferred_type_name", "None"))
-        out[name] = Parameter(name, default, type_name, str(info.get("help", "")))
-    return out
-
-
-def _has_parameters_cell(path: Path) -> bool:
-    import nbformat
-
-    nb = nbformat.read(path, as_version=4)
-    return any("parameters" in c.get("metadata", {}).get("tags", []) for c in nb.cells)
-
-
-def parameters_frame(chapter: str | Path) -> pd.DataFrame:
-    """A chapter's parameters as a table.
-
-    Parameters
-    ----------
-    chapter : str or pathlib.Path
-        Chapter name or notebook path.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``name, type, default, unit, help``: the unit is read from the
-        name's suffix, the help is the assignment's comment or, without one, a
-        description made from the name.
-    """
-    rows = [(p.name, p.type_name, repr(p.default), unit_of(p.name), p.help or describe(p.name))
-            for p in parameters(chapter).values()]
-    return pd.DataFrame(rows, columns=["name", "type", "default", "unit", "help"])
-
-
-#: the unit suffixes of the chapters' parameter names, longest first.
-_UNIT_SUFFIXES = (
-    ("_lb_ft3", "lb/ft³"), ("_slug_ft3", "slug/ft³"), ("_ft3", "ft³"), ("_ft2", "ft²"),
-    ("_fps", "ft/s"), ("_knots", "knots"), ("_kts", "knots"), ("_deg", "deg"),
-    ("_rad_s", "rad/s"), ("_rad", "rad"), ("_hr", "hr"), ("_ft", "ft"), ("_lb", "lb"),
-    ("_slug", "slug"), ("_kg", "kg"), ("_m", "m"), ("_s", "s"), ("_hz", "Hz"), ("_pct", "%"),
-)
-
-
-def unit_of(name: str) -> str:
-    """The unit a parameter's name ends in (``reader_altitude_ft`` → ``ft``).
-
-    Parameters
-    ----------
-    name : str
-        Parameter name.
-
-    Returns
-    -------
-    str
-        The unit, or ``""`` for a pure number or a name without a unit suffix.
-    """
-    for suffix, unit in _UNIT_SUFFIXES:
-        if name.endswith(suffix) and len(name) > len(suffix):
-            return unit
-    return ""
-
-
-def describe(name: str) -> str:
-    """A readable description of a parameter from its name (``reader_altitude_ft`` → ``reader altitude, ft``).
-
-    Parameters
-    ----------
-    name : str
-        Parameter name.
-
-    Returns
-    -------
-    str
-        Used as the ``help`` of a parameter without a comment of its own.
-    """
-    unit = unit_of(name)
-    stem = name
-    for suffix, u in _UNIT_SUFFIXES:
-        if u == unit and unit and name.endswith(suffix):
-            stem = name[: -len(suffix)]
-            break
-    text = stem.replace("_", " ").strip()
-    return f"{text}, {unit}" if unit else text
-
-
 #: arguments of the kernels :func:`rerun` starts: the kernel's own log shows only errors, so
 #: its start-up notice that a local kernel talks over TCP without encryption does not reach
 #: the user (the cells' outputs and errors are in the notebook as before).
 KERNEL_ARGUMENTS: tuple[str, ...] = ("--IPKernelApp.log_level=ERROR",)
 
-_TRUE = {"true", "yes", "1", "on"}
-_FALSE = {"false", "no", "0", "off"}
-
-
-def coerce(param: Parameter, value: Any) -> Any:
-    """Convert a value (often command-line text) to the type of a parameter's default.
-
-    Parameters
-    ----------
-    param : Parameter
-        The chapter's parameter.
-    value : object
-        The new value; text is parsed, other objects are type-checked.
-
-    Returns
-    -------
-    object
-        The converted value.
-
-    Raises
-    ------
-    ValueError
-        If the value cannot be read as the parameter's type; the message names
-        the parameter, its type and its default.
-    """
-    default = param.default
-    expected = type(default)
-
-    def fail() -> ValueError:
-        return ValueError(
-            f"parameter {param.name!r} expects a {expected.__name__} "
-            f"(default {default!r}), got {value!r}"
-        )
-
-    if isinstance(default, bool):
-        if isinstance(value, bool):
-            return value
-        text = str(value).strip().lower()
-        if text in _TRUE:
-            return True
-        if text in _FALSE:
-            return False
-        raise fail()
-    if isinstance(default, (int, float)):
-        if isinstance(value, bool):
-            raise fail()
-        try:
-            number = float(value) if isinstance(value, str) else value
-        except ValueError:
-            raise fail() from None
-        if not isinstance(number, (int, float)):
-            raise fail()
-        if isinstance(default, int):
-            if float(number) != int(number):
-                raise fail()
-            return int(number)
-        return float(number)
-    if isinstance(default, str):
-        return str(value)
-    if isinstance(default, (list, tuple, dict)):
-        parsed = value
-        if isinstance(value, str):
-            try:
-                parsed = ast.literal_eval(value)
-            except (ValueError, SyntaxError):
-                raise fail() from None
-        if isinstance(default, (list, tuple)) and isinstance(parsed, (list, tuple)):
-            return expected(parsed)
-        if isinstance(default, dict) and isinstance(parsed, dict):
-            return parsed
-        raise fail()
-    # default is None or not a literal: take a Python literal if it is one, else text
-    if isinstance(value, str):
-        try:
-            return ast.literal_eval(value)
-        except (ValueError, SyntaxError):
-            return value
-    return value
-
-
-def check_parameters(chapter: str | Path, values: Mapping[str, Any]) -> dict[str, Any]:
-    """Validate new parameter values against a chapter's ``parameters`` cell.
-
-    Parameters
-    ----------
-    chapter : str or pathlib.Path
-        Chapter name or notebook path.
-    values : mapping of str to object
-        New values by name.
-
-    Returns
-    -------
-    dict
-        The values converted to the defaults' types.
-
-    Raises
-    ------
-    ValueError
-        If a name is not a parameter of the chapter (the message lists the valid
-        names) or a value cannot be converted.
-    """
-    declared = parameters(chapter)
-    unknown = [k for k in values if k not in declared]
-    if unknown:
-        valid = ", ".join(f"{p.name} (default {p.default!r})" for p in declared.values())
-        raise ValueError(
-            f"{find_chapter(chapter).name} has no parameter {', '.join(map(repr, unknown))}; "
-            f"valid parameters: {valid or '(none)'}"
-        )
-    return {k: coerce(declared[k], v) for k, v in values.items()}
-
+#: the longest per-cell timeout :func:`rerun` takes, s (about 11.6 days).
+MAX_TIMEOUT_S = 1e6
 
 @contextlib.contextmanager
 def _kernel_env():
@@ -432,6 +125,69 @@ def _kernel_env():
             os.environ["MPLBACKEND"] = saved
 
 
+def _quiet_kernel_manager() -> type:
+    """A kernel manager whose kernels write their standard error nowhere.
+
+    The kernel's own log (e.g. the zmq error it logs when the rerun stops
+    under it) would otherwise reach the user's terminal; the cells' outputs
+    and errors travel over zmq into the notebook, unaffected.
+    """
+    import subprocess
+
+    from jupyter_client import AsyncKernelManager
+
+    class QuietKernelManager(AsyncKernelManager):
+        async def start_kernel(self, **kw: Any) -> None:
+            kw.setdefault("stderr", subprocess.DEVNULL)
+            await super().start_kernel(**kw)
+
+    return QuietKernelManager
+
+
+def _whole_seconds(timeout_s: float) -> int:
+    """A timeout as nbclient counts it: whole seconds, rounded up."""
+    import math
+
+    return int(math.ceil(timeout_s))
+
+
+@contextlib.contextmanager
+def _papermill_log_quiet():
+    """Keep papermill's and nbclient's log (e.g. a timeout's notice) off standard error.
+
+    What it reports is raised as the run's error instead; without a handler of
+    its own the ``papermill`` logger would print through Python's last-resort handler.
+    """
+    import logging
+
+    logger = logging.getLogger("papermill")
+    handler = logging.NullHandler()
+    logger.addHandler(handler)
+    saved = logger.propagate
+    logger.propagate = False
+    try:
+        yield
+    finally:
+        logger.propagate = saved
+        logger.removeHandler(handler)
+
+
+def _failure_reason(exc: BaseException, timeout_s: float) -> str:
+    """What a failed execution raised, in one line."""
+    import papermill
+    from nbclient.exceptions import CellTimeoutError, DeadKernelError
+
+    if isinstance(exc, papermill.PapermillExecutionError):
+        return f"cell {exc.exec_count} raised {exc.ename}: {exc.evalue}"
+    if isinstance(exc, CellTimeoutError):
+        whole = _whole_seconds(timeout_s)
+        rounded = "" if whole == timeout_s else f" ({timeout_s:g} s rounded up to whole seconds)"
+        return f"a cell ran longer than the timeout of {whole} s{rounded}"
+    if isinstance(exc, DeadKernelError):
+        return "the kernel died"
+    return f"{type(exc).__name__}: {exc}"
+
+
 def rerun(
     chapter: str | Path,
     values: Mapping[str, Any] | None = None,
@@ -440,8 +196,18 @@ def rerun(
     html: bool = True,
     kernel_name: str = "python3",
     timeout_s: float = 600.0,
+    note: Callable[[str], None] | None = None,
 ) -> RerunResult:
     """Execute a chapter with new parameter values.
+
+    The outputs are exclusive and atomic (:mod:`tbal.booktools.rerun_output`):
+    the run holds a lock on ``<output_dir>/<stem>.*`` (a second rerun of the
+    chapter into the same folder is refused), executes into a hidden staging
+    folder and renames the notebook and page onto their final names only
+    when both are complete. A run that fails or is interrupted writes nothing
+    under the final names: what was executed is kept as
+    ``<stem>.failed.ipynb``, marked failed; a successful run removes such a
+    file of an earlier attempt.
 
     Parameters
     ----------
@@ -456,7 +222,11 @@ def rerun(
     kernel_name : str
         Jupyter kernel to run the chapter in.
     timeout_s : float
-        Longest time one cell may run, s.
+        Longest time one cell may run, s, in (0, 1e6]; counted in whole
+        seconds (a fraction is rounded up).
+    note : callable, optional
+        Called with a one-line notice (a lock of an earlier, killed rerun
+        taken over); ignored by default.
 
     Returns
     -------
@@ -468,34 +238,85 @@ def rerun(
     ------
     ValueError
         If a parameter name is unknown or a value has the wrong type, the
-        timeout is not positive, or ``output_dir`` exists and is not a folder
-        (nothing is executed then).
-    papermill.PapermillExecutionError
-        If a cell of the chapter raises; the executed notebook up to that cell
-        is written all the same.
+        timeout is out of range, or ``output_dir`` exists and is not a folder
+        or is the chapter's own folder (nothing is executed then).
+    tbal.booktools.rerun_output.OutputBusyError
+        If another rerun is writing the same outputs (a ValueError).
+    tbal.booktools.rerun_output.RerunFailed
+        If a cell raises, a cell runs out of time or the kernel dies; its
+        ``kept`` names the partly executed notebook.
+    tbal.booktools.rerun_output.RerunInterrupted
+        On SIGINT (a KeyboardInterrupt) or a :class:`~tbal.booktools.rerun_output.Terminated`
+        raised by a SIGTERM handler; its ``kept`` as above.
     """
     import papermill
 
     from ..validation import check_array
 
-    check_array(timeout_s, "timeout_s", 0.0, lo_open=True, unit="s")
+    check_array(timeout_s, "timeout_s", 0.0, MAX_TIMEOUT_S, lo_open=True, unit="s")
     path = find_chapter(chapter)
     converted = check_parameters(path, dict(values or {}))
     out_dir = Path(output_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise ValueError(f"output folder {out_dir} exists and is not a folder; give another one")
+    stem = path.stem
+    notebook = out_dir / f"{stem}.ipynb"
+    if notebook.resolve() == path.resolve():
+        raise ValueError(f"output folder {out_dir} holds the chapter itself, which the rerun "
+                         "would overwrite; give another folder")
     out_dir.mkdir(parents=True, exist_ok=True)
-    notebook = out_dir / f"{path.stem}.ipynb"
-    with _kernel_env():
-        papermill.execute_notebook(
-            str(path),
-            str(notebook),
-            parameters=converted,
-            kernel_name=kernel_name,
-            progress_bar=enabled(),
-            cwd=str(path.parent),
-            execution_timeout=timeout_s,
-            extra_arguments=list(KERNEL_ARGUMENTS),
-        )
-    page = to_html(notebook, out_dir / f"{path.stem}.html") if html else None
+    page = out_dir / f"{stem}.html" if html else None
+    with output.exclusive(out_dir, stem) as stale, output.staging(out_dir, stem) as stage:
+        if stale is not None and note is not None:
+            note(f"took over the lock on {out_dir} left by rerun process {stale}, "
+                 "which ended without releasing it")
+        staged = stage / notebook.name
+        executed = False  # every cell ran; what fails after that is the page or a rename
+        try:
+            with _kernel_env(), _papermill_log_quiet():
+                papermill.execute_notebook(
+                    str(path),
+                    str(staged),
+                    parameters=converted,
+                    kernel_name=kernel_name,
+                    progress_bar=enabled(),
+                    cwd=str(path.parent),
+                    execution_timeout=_whole_seconds(timeout_s),
+                    extra_arguments=list(KERNEL_ARGUMENTS),
+                    kernel_manager_class=_quiet_kernel_manager(),
+                )
+            executed = True
+            _record_output_path(staged, notebook)
+            files = {}
+            if page is not None:
+                files[to_html(staged, stage / page.name)] = page
+            files[staged] = notebook
+        except KeyboardInterrupt as exc:
+            with output.signals_deferred():
+                signum = getattr(exc, "signum", signal.SIGINT)
+                kept = output.keep_failed(staged, out_dir, stem,
+                                          f"interrupted by {signal.Signals(signum).name}",
+                                          unfinished_cell_failed=not executed)
+            raise output.RerunInterrupted(signum, notebook, kept) from None
+        except Exception as exc:
+            with output.signals_deferred():
+                reason = _failure_reason(exc, timeout_s)
+                kept = output.keep_failed(
+                    staged, out_dir, stem, reason,
+                    unfinished_cell_failed=not (executed or isinstance(
+                        exc, papermill.PapermillExecutionError)))
+            raise output.RerunFailed(reason, notebook, kept) from exc
+        with output.signals_deferred():
+            output.publish(files)
+            with contextlib.suppress(FileNotFoundError):
+                output.failed_path(out_dir, stem).unlink()
     return RerunResult(path, notebook, page, converted)
+
+
+def _record_output_path(staged: Path, final: Path) -> None:
+    """Name the final path, not the staging one, in papermill's metadata."""
+    import nbformat
+
+    nb = nbformat.read(str(staged), as_version=4)
+    nb.metadata.setdefault("papermill", {})["output_path"] = str(final)
+    nbformat.write(nb, str(staged))
