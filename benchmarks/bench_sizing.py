@@ -7,7 +7,11 @@
   (weights, loads, tether and operational cable) through ``sizing.systems`` with the
   batch cable solver, against 200 calls of ``sizing.system``;
 * ``bench_designs_batch_10000`` — 10,000 designs (100 volumes × 100 payloads) in one
-  ``sizing.systems`` call.
+  ``sizing.systems`` call;
+* ``bench_volumes_batch_200`` / ``bench_volumes_loop_200`` — the minimum static volumes of
+  200 design altitudes (BJ, 1,000 lb, NOLARO) in one ``sizing.minimum_static_volumes`` call,
+  against 200 root-finds of ``sizing.minimum_static_volume`` (the ratio is the batch gain);
+* ``bench_volumes_batch_10000`` — 10,000 altitudes in one batch (``main`` only: slow).
 
 Run with ``python benchmarks/run.py -k sizing`` or ``python benchmarks/bench_sizing.py``.
 """
@@ -25,12 +29,15 @@ BASELINES = {
     "bench_fig22_loop": "bench_fig22_vectorized",
     "bench_designs_loop_200": "bench_designs_batch_200",
     "bench_designs_batch_10000": "bench_designs_batch_200",
+    "bench_volumes_loop_200": "bench_volumes_batch_200",
 }
 
 _VOLUMES = np.linspace(20_000.0, 300_000.0, 500)
 _V200 = np.linspace(50_000.0, 150_000.0, 200)
 _V100 = np.linspace(50_000.0, 150_000.0, 100)
 _P100 = np.linspace(500.0, 1500.0, 100)
+_H200 = np.linspace(0.0, 20_000.0, 200)
+_H10000 = np.linspace(0.0, 20_000.0, 10_000)
 
 
 def bench_fig22_vectorized() -> None:
@@ -63,6 +70,21 @@ def bench_designs_batch_10000() -> None:
     sizing.systems("bj", vv, 10_000.0, pp, "nolaro")
 
 
+def bench_volumes_batch_200() -> None:
+    """Minimum static volumes of 200 altitudes in one vectorized solve."""
+    sizing.minimum_static_volumes("bj", _H200, 1000.0, "nolaro")
+
+
+def bench_volumes_loop_200() -> None:
+    """The same 200 volumes, one scalar root-find each."""
+    for h in _H200:
+        sizing.minimum_static_volume("bj", float(h), 1000.0, "nolaro")
+
+
+def _volumes_batch_10000() -> np.ndarray:
+    return sizing.minimum_static_volumes("bj", _H10000, 1000.0, "nolaro").volume_ft3
+
+
 def _best(fn, repeat: int) -> float:
     times = []
     for _ in range(repeat):
@@ -89,6 +111,15 @@ def main() -> None:
     print(f"  10,000 designs, systems        {t_b10k:8.3f} s   "
           f"{t_b10k / 1e4 * 1e3:.3f} ms per design; per-design ratio loop/batch = "
           f"{(t_l200 / 200) / (t_b10k / 1e4):.1f}")
+    t_vb = _best(bench_volumes_batch_200, 3)
+    t_vl = _best(bench_volumes_loop_200, 1)
+    t_v10k = _best(_volumes_batch_10000, 1)
+    print("minimum static volumes (BJ, 1,000 lb, NOLARO, 0-20,000 ft)")
+    print(f"  200 altitudes, batch           {t_vb:8.3f} s")
+    print(f"  200 altitudes, loop            {t_vl:8.3f} s   ratio loop/batch = {t_vl / t_vb:.1f}")
+    print(f"  10,000 altitudes, batch        {t_v10k:8.3f} s   "
+          f"{t_v10k / 1e4 * 1e3:.3f} ms per point; per-point ratio loop/batch = "
+          f"{(t_vl / 200) / (t_v10k / 1e4):.1f}")
 
 
 if __name__ == "__main__":

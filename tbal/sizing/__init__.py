@@ -9,14 +9,18 @@ safety, the tether sized to a strength
 cable                                                  ``systems``)
 §VI Figs 37-41 static solution and minimum volume;     :mod:`.static` (``size``,
 Amgal size ranges                                      ``minimum_static_volume``)
+§VI minimum volumes of many design points at once      :mod:`.batch`
+                                                       (``minimum_static_volumes``)
 =====================================================  ==============================
 
 Units: ft, ft³, lb, knots.
 """
 
-from . import rules, static, summaries
+from . import batch, rules, static, summaries
 from .rules import (TETHER_KINDS, R1_AMGAL_SHORTFALL, safety_factor)
-from .static import (StaticSolution, static_solution, minimum_static_volume, SizingResult, size, amgal_size_ranges)
+from .static import (StaticSolution, static_solution, minimum_static_volume, SizingResult, size, amgal_size_ranges,
+                     sizing_result)
+from .batch import VolumeSweep, minimum_static_volumes
 from .summaries import (SystemSummary, system, systems)
 
 __all__ = [
@@ -31,5 +35,8 @@ __all__ = [
     "minimum_static_volume",
     "SizingResult",
     "size",
+    "sizing_result",
     "amgal_size_ranges",
+    "VolumeSweep",
+    "minimum_static_volumes",
 ]

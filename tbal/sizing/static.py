@@ -39,20 +39,25 @@ from ..validation import check_array, check_range
 from ..weights import HELIUM_PURITY, balloon_weight
 
 __all__ = [
+    "VOLUME_RANGE_FT3",
+    "VOLUME_FLOOR_FT3",
+    "XTOL_FT3",
     "StaticSolution",
+    "sizing_margin",
     "static_solution",
     "minimum_static_volume",
     "SizingResult",
     "size",
+    "sizing_result",
     "amgal_size_ranges",
 ]
 
 #: default volume range searched by the static solution, ft³.
-_VOLUME_RANGE = (5_000.0, 3_000_000.0)
+VOLUME_RANGE_FT3 = (5_000.0, 3_000_000.0)
 #: the search extends below the range's lower end, by decades, down to this volume, ft³.
-_VOLUME_FLOOR_FT3 = 10.0
+VOLUME_FLOOR_FT3 = 10.0
 #: absolute tolerance of the sizing root, ft³.
-_XTOL_FT3 = 1.0
+XTOL_FT3 = 1.0
 
 
 @dataclass(frozen=True)
@@ -123,7 +128,7 @@ def _curves(shape: str, volumes: np.ndarray, altitude_ft: float, payload_lb: flo
     s = get_shape(shape)
     wb = balloon_weight(s, volumes, payload_lb, altitude_ft)
     g = s.geometry(volumes, altitude_ft)
-    gross = np.asarray(s.helium_volume_ft3(g)) * float(
+    gross = np.asarray(s.helium_volume_ft3(g)) * np.asarray(
         atmosphere.helium_unit_lift(altitude_ft, HELIUM_PURITY))
     l_s = gross - np.asarray(wb.total_lb) - payload_lb
     surv = aero.loads(s.name, volumes, altitude_ft, "survival")
@@ -135,6 +140,60 @@ def _curves(shape: str, volumes: np.ndarray, altitude_ft: float, payload_lb: flo
                 bs=np.atleast_1d(strength),
                 wt=np.atleast_1d(np.where(np.isfinite(wt), np.where(np.isfinite(wt), wt, 0.0)
                                           * altitude_ft, np.inf)))
+
+
+def sizing_margin(
+    shape: str,
+    volumes_ft3: np.ndarray,
+    altitude_ft: ArrayLike,
+    payload_lb: ArrayLike,
+    tether_kind: str,
+    excess_buoyancy: float,
+    amgal_shortfall: float,
+    tether_weight_lb: ArrayLike | None = None,
+) -> np.ndarray:
+    """The sizing margin, free lift over the weight lifted less the required excess.
+
+    ``(L_S − W_t) / (W_B + P + W_t) − excess_buoyancy``, elementwise over volumes,
+    altitudes and payloads (broadcast); its first sign change from negative to
+    non-negative in volume is the minimum static volume.  Inputs are taken as
+    checked (:func:`minimum_static_volume` and :func:`tbal.sizing.batch.minimum_static_volumes`
+    check them).
+
+    Parameters
+    ----------
+    shape : str
+        Shape name.
+    volumes_ft3 : ndarray
+        Hull volumes, ft³ (> 0).
+    altitude_ft, payload_lb : array_like
+        Design altitudes (ft) and payloads (lb), broadcast against the volumes.
+    tether_kind : {"nolaro", "amgal"}
+        Tether construction (checked).
+    excess_buoyancy : float
+        Required excess, in [0, 0.5).
+    amgal_shortfall : float
+        As :func:`system`.
+    tether_weight_lb : array_like, optional
+        Weight of a vertical tether held at a fixed size, lb; by default the
+        tether sized to SF × survival tension.
+
+    Returns
+    -------
+    ndarray
+        The margin (−1 where no tether is strong enough).
+    """
+    v, h, pay = np.broadcast_arrays(np.asarray(volumes_ft3, dtype=float),
+                                    np.asarray(altitude_ft, dtype=float),
+                                    np.asarray(payload_lb, dtype=float))
+    shp = v.shape
+    c = _curves(shape, v.ravel(), h.ravel(), pay.ravel(), tether_kind, amgal_shortfall)
+    wt = (c["wt"] if tether_weight_lb is None
+          else np.broadcast_to(np.asarray(tether_weight_lb, dtype=float), shp).ravel())
+    lifted = c["gross"] - c["ls"] + wt
+    with np.errstate(invalid="ignore"):
+        m = (c["ls"] - wt) / lifted - excess_buoyancy
+    return np.where(np.isfinite(wt), m, -1.0).reshape(shp)
 
 
 def static_solution(
@@ -189,7 +248,7 @@ def minimum_static_volume(
     tether_kind: str,
     *,
     excess_buoyancy: float = 0.0,
-    volume_range_ft3: tuple[float, float] = _VOLUME_RANGE,
+    volume_range_ft3: tuple[float, float] = VOLUME_RANGE_FT3,
     amgal_shortfall: float = 0.0,
     tether_strength_lb: float | None = None,
 ) -> float:
@@ -246,20 +305,16 @@ def minimum_static_volume(
         fixed_wt = t.weight_lb_per_ft * h
 
     def margin(v: np.ndarray) -> np.ndarray:
-        c = _curves(shape, np.atleast_1d(np.asarray(v, dtype=float)), h, pay, kind, short)
-        wt = c["wt"] if fixed_wt is None else np.full_like(c["wt"], fixed_wt)
-        lifted = c["gross"] - c["ls"] + wt
-        with np.errstate(invalid="ignore"):
-            m = (c["ls"] - wt) / lifted - ex
-        return np.where(np.isfinite(wt), m, -1.0)
+        return sizing_margin(shape, np.atleast_1d(np.asarray(v, dtype=float)), h, pay, kind,
+                             ex, short, fixed_wt)
 
     while float(margin(np.array([lo]))[0]) >= 0.0:
-        if lo <= _VOLUME_FLOOR_FT3:
+        if lo <= VOLUME_FLOOR_FT3:
             raise ValueError(
                 f"the margin is met even at {lo:g} ft³ for {shape} at {h:,.0f} ft with a "
                 f"{pay:,.0f} lb payload: the sizing has no crossing above the "
-                f"{_VOLUME_FLOOR_FT3:g} ft³ floor")
-        lo = max(lo / 10.0, _VOLUME_FLOOR_FT3)
+                f"{VOLUME_FLOOR_FT3:g} ft³ floor")
+        lo = max(lo / 10.0, VOLUME_FLOOR_FT3)
     grid = np.geomspace(lo, hi, 600)
     m = margin(grid)
     ok = np.flatnonzero(m >= 0.0)
@@ -275,7 +330,7 @@ def minimum_static_volume(
     a, b = grid[i - 1], grid[i]
     # within one tether size the margin is continuous; at a size step it drops,
     # so the first crossing to non-negative lies inside a continuous stretch
-    return float(brentq(lambda x: float(margin(np.array([x]))[0]), a, b, xtol=_XTOL_FT3))
+    return float(brentq(lambda x: float(margin(np.array([x]))[0]), a, b, xtol=XTOL_FT3))
 
 
 @dataclass(frozen=True)
@@ -357,7 +412,52 @@ def size(
     v = minimum_static_volume(shape, altitude_ft, payload_lb, tether_kind,
                               excess_buoyancy=excess_buoyancy, amgal_shortfall=amgal_shortfall,
                               tether_strength_lb=tether_strength_lb)
-    summ = system(shape, v + _XTOL_FT3, altitude_ft, payload_lb, tether_kind,
+    return sizing_result(shape, altitude_ft, payload_lb, tether_kind, v,
+                         excess_buoyancy=excess_buoyancy, amgal_shortfall=amgal_shortfall,
+                         tether_strength_lb=tether_strength_lb)
+
+
+def sizing_result(
+    shape: str,
+    altitude_ft: float,
+    payload_lb: float,
+    tether_kind: str,
+    volume_ft3: float,
+    *,
+    excess_buoyancy: float = 0.0,
+    amgal_shortfall: float = 0.0,
+    tether_strength_lb: float | None = None,
+) -> SizingResult:
+    """The checks of the system a minimum static volume gives (the second half of :func:`size`).
+
+    Parameters
+    ----------
+    shape : str
+        Shape name.
+    altitude_ft : float
+        Design altitude, ft, in [0, 60,000].
+    payload_lb : float
+        Payload, lb (≥ 0).
+    tether_kind : {"nolaro", "amgal"}
+        Tether construction.
+    volume_ft3 : float
+        The minimum static volume, ft³ (:func:`minimum_static_volume`, or one
+        point of :func:`tbal.sizing.batch.minimum_static_volumes`).
+    excess_buoyancy, amgal_shortfall, tether_strength_lb
+        As :func:`minimum_static_volume`.
+
+    Returns
+    -------
+    SizingResult
+        The system at ``volume_ft3`` plus the 1 ft³ root tolerance, with its checks.
+
+    Raises
+    ------
+    ValueError
+        For inputs :func:`system` refuses.
+    """
+    v = float(volume_ft3)
+    summ = system(shape, v + XTOL_FT3, altitude_ft, payload_lb, tether_kind,
                   amgal_shortfall=amgal_shortfall)
     reasons = list(summ.issues)
     if tether_strength_lb is not None:
