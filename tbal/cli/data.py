@@ -12,14 +12,16 @@ import math
 import sys
 from typing import IO, TYPE_CHECKING, Sequence
 
-from .options import MAX_POINTS, add_command, check_flag, check_points
+from .caps import add_max_points, check_memory, max_points
+from .options import add_command, check_flag, check_points
 from .output import emit, emit_sections
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
     import numpy as np
     import pandas as pd
 
-__all__ = ["add_commands", "add_atmosphere", "add_scorecard", "add_cases", "atmosphere_table"]
+__all__ = ["ATMOSPHERE_ROW_BYTES", "add_commands", "add_atmosphere", "add_scorecard", "add_cases",
+           "atmosphere_table"]
 
 
 # ----------------------------------------------------------------------------- cases
@@ -63,16 +65,24 @@ def add_cases(sub: argparse._SubParsersAction) -> None:
 # ----------------------------------------------------------------------------- atmosphere
 
 
+#: memory one row of ``tbal atmosphere`` needs while it is computed and written, bytes, per
+#: ``--format``: measured peaks of 200,000-row sweeps (table 750, json 720, csv 150 bytes a row
+#: above the interpreter's own) with a margin of about a third.
+ATMOSPHERE_ROW_BYTES: dict[str, int] = {"table": 1000, "json": 1000, "csv": 200}
+
+
 def _altitudes(args: argparse.Namespace) -> np.ndarray:
-    """The altitudes a command line asks for, checked (and capped) before any array is made."""
+    """The altitudes a command line asks for, checked (capped, and their memory bounded)
+    before any array is made."""
     import numpy as np
 
     from .. import atmosphere
 
     lo, hi = atmosphere.MIN_ALTITUDE_FT, atmosphere.MAX_ALTITUDE_FT
-    cap = int(check_flag(args.max_points, "--max-points", 1))
+    cap = max_points(args)
+    row_bytes = ATMOSPHERE_ROW_BYTES[args.format]
     if args.altitude_ft:
-        check_points(len(args.altitude_ft), "--altitude-ft", cap)
+        check_points(len(args.altitude_ft), "--altitude-ft", cap, noun="altitudes")
         for h in args.altitude_ft:
             check_flag(h, "--altitude-ft", lo, hi, unit="ft")
         return np.asarray(args.altitude_ft, dtype=float)
@@ -82,7 +92,11 @@ def _altitudes(args: argparse.Namespace) -> np.ndarray:
     if last < first:
         raise ValueError(f"--to-ft ({last:g} ft) must be >= --from-ft ({first:g} ft)")
     n = math.floor((last - first) / step + 1e-9) + 1  # a Python number: nothing allocated yet
-    check_points(n, f"--from-ft {first:g} --to-ft {last:g} --step-ft {step:g}", cap)
+    what = f"--from-ft {first:g} --to-ft {last:g} --step-ft {step:g}"
+    check_points(n, what, cap, noun="altitudes")
+    check_memory(n, row_bytes, what + f" as {args.format}",
+                 "use a coarser --step-ft or a narrower --from-ft/--to-ft range, "
+                 "or split the sweep into several commands")
     return first + step * np.arange(n)
 
 
@@ -157,10 +171,7 @@ def add_atmosphere(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--purity", type=float, default=1.0, help="helium purity, volume fraction in (0, 1]"
     )
-    p.add_argument(
-        "--max-points", type=int, default=MAX_POINTS, metavar="N",
-        help="largest number of altitudes to tabulate; raise it deliberately for a finer sweep",
-    )
+    add_max_points(p, "altitudes")
 
 
 # ----------------------------------------------------------------------------- scorecard

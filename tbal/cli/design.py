@@ -11,7 +11,8 @@ import argparse
 import sys
 from typing import IO, TYPE_CHECKING, Any, Sequence
 
-from .options import add_case_options, add_command, case_from_args
+from .caps import add_max_points, check_sweep, max_points
+from .options import add_case_options, add_command, case_from_args, check_points
 from .output import emit, emit_sections
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
@@ -19,7 +20,7 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
 
     from ..sizing import SystemSummary
 
-__all__ = ["add_commands", "system_frame", "cable_inputs", "report_checks"]
+__all__ = ["SIZE_BATCH", "add_commands", "system_frame", "cable_inputs", "report_checks"]
 
 _KINDS = ("r1_system",)
 _SYSTEM_FLAGS = {
@@ -186,6 +187,7 @@ def _cmd_weight(args: argparse.Namespace, out: IO[str]) -> int:
 
 
 def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
+    import numpy as np
     import pandas as pd
 
     from .. import sizing
@@ -203,33 +205,42 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
                               ("--altitude-ft", altitudes), ("--payload-lb", payloads)) if not v]
     if missing:
         raise ValueError(f"missing {', '.join(missing)} (or give --case)")
+    n = check_sweep(args, (("--altitude-ft", len(altitudes)), ("--payload-lb", len(payloads))))
     shortfall = args.amgal_shortfall if args.amgal_shortfall is not None else base.get(
         "amgal_shortfall", 0.0)
     rows = []
-    grid = [(h, p) for h in altitudes for p in payloads]
+    grid = [(float(h), float(p)) for h in altitudes for p in payloads]
     estimated: list[str] = []
     reasons: list[str] = []
     notes: list[str] = []
-    for h, p in progress(grid, desc="static solutions", unit="case"):
-        try:
-            r = sizing.size(
-                shape, float(h), float(p), tether_kind, excess_buoyancy=args.excess_buoyancy,
-                amgal_shortfall=shortfall, tether_strength_lb=args.tether_strength_lb,
-            )
-            v, note, feas, extra = r.volume_ft3, "; ".join(r.reasons), r.feasible, r.extrapolated
-            where = f"{float(h):g} ft, {float(p):g} lb: "
-            reasons += [where + x for x in r.reasons]
-            notes += [where + x for x in r.extrapolation]
-        except ValueError as exc:
-            if len(grid) == 1:
-                raise
-            v, note, feas, extra = float("nan"), str(exc), False, False
-        row = dict(zip(_SIZE_COLUMNS, (shape, tether_kind, float(h), float(p),
-                                       args.excess_buoyancy, v, feas, extra, note)))
-        if args.dynamics:
-            row.update(_size_dynamics(shape, float(h), float(p), tether_kind, v, shortfall,
-                                      estimated))
-        rows.append(row)
+    options = dict(excess_buoyancy=args.excess_buoyancy, amgal_shortfall=shortfall,
+                   tether_strength_lb=args.tether_strength_lb)
+    with progress(total=n, desc="sizing", unit="point") as bar:
+        for start in range(0, n, SIZE_BATCH):  # root-finds of a batch at once, then its checks
+            part = grid[start:start + SIZE_BATCH]
+            sweep = sizing.minimum_static_volumes(
+                shape, np.array([h for h, _ in part]), np.array([p for _, p in part]),
+                tether_kind, **options)
+            for (h, p), v, why in zip(part, sweep.volume_ft3, sweep.reasons):
+                try:
+                    if why:
+                        raise ValueError(why)
+                    r = sizing.sizing_result(shape, h, p, tether_kind, float(v), **options)
+                    v, note, feas, extra = r.volume_ft3, "; ".join(r.reasons), r.feasible, \
+                        r.extrapolated
+                    where = f"{h:g} ft, {p:g} lb: "
+                    reasons += [where + x for x in r.reasons]
+                    notes += [where + x for x in r.extrapolation]
+                except ValueError as exc:
+                    if n == 1:
+                        raise
+                    v, note, feas, extra = float("nan"), str(exc), False, False
+                row = dict(zip(_SIZE_COLUMNS, (shape, tether_kind, h, p, args.excess_buoyancy,
+                                               v, feas, extra, note)))
+                if args.dynamics:
+                    row.update(_size_dynamics(shape, h, p, tether_kind, v, shortfall, estimated))
+                rows.append(row)
+                bar.update()
     frame = pd.DataFrame(rows)
     if not frame["note"].any():
         frame = frame.drop(columns="note")
@@ -238,6 +249,10 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
         print(f"tbal size: note: estimated inputs: {n}", file=sys.stderr)
     return report_checks("size", reasons, notes, args.strict)
 
+
+#: design points ``tbal size`` root-finds together (:func:`tbal.sizing.minimum_static_volumes`);
+#: the progress bar advances as each batch's systems are checked.
+SIZE_BATCH: int = 500
 
 _SIZE_COLUMNS = ("shape", "tether_kind", "altitude_ft", "payload_lb", "excess_buoyancy",
                  "minimum_volume_ft3", "feasible", "extrapolated", "note")
@@ -356,12 +371,18 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
     top = float(inputs["top_altitude_ft"])
     if args.step_ft is not None and not args.step_ft > 0:
         raise ValueError(f"--step-ft must be > 0 ft; got {args.step_ft:g}")
+    cap = max_points(args)
+    if args.step_ft is not None:  # the steps over the height, counted before any is solved
+        height = top - args.ground_altitude_ft
+        check_points(max(height, 0.0) / args.step_ft,
+                     f"{height:g} ft of height at --step-ft {args.step_ft:g}", cap,
+                     noun="cable steps")
     try:
         sol = cable.solve(
             inputs["tether"], top, float(inputs["lift_lb"]),
             float(inputs["drag_lb"]), wind_fps=lambda h: scale * profile(h), cd=args.cd,
             method=args.method, step_ft=args.step_ft, ground_altitude_ft=args.ground_altitude_ft,
-            safety_factor=sf,
+            safety_factor=sf, max_steps=cap,
         )
     except ValueError as exc:
         msg = str(exc)
@@ -447,6 +468,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ground-altitude-ft", type=float, default=0.0, help="tether site altitude, ft")
     p.add_argument("--cd", type=float, default=1.1, help="cable drag coefficient")
     p.add_argument("--profile", action="store_true", help="also print the profile, step by step")
+    add_max_points(p, "cable steps over the height")
     _add_strict(p)
 
     p = add_command(
@@ -494,4 +516,5 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--dynamics", action="store_true",
                    help="add the sized system's stability verdicts at its operational and "
                    "survival winds (built from its geometry: estimated inputs)")
+    add_max_points(p, "design points (altitudes × payloads)")
     _add_strict(p)

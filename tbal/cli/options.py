@@ -45,9 +45,10 @@ __all__ = [
     "warn_unused",
 ]
 
-#: default cap on the number of points (rows, steps, samples) a command computes;
-#: a command's ``--max-points`` goes past it deliberately.
-MAX_POINTS: int = 100_000
+#: default cap on the number of design points (rows, steps, winds) a command computes, the
+#: product of its sweep axes: 20,000 keeps the slowest sweep (``tbal size``, a few ms a point
+#: in batch) under a minute and any table readable; a command's ``--max-points`` goes past it.
+MAX_POINTS: int = 20_000
 
 #: deck fields a design command reads but does not use:
 #: command -> (``section.field`` names, what the command computes).
@@ -447,19 +448,27 @@ def check_flag(
     return float(check_array(value, flag, lo, hi, lo_open=lo_open, hi_open=hi_open, unit=unit))
 
 
-def check_points(n: float, what: str, cap: int, flag: str = "--max-points") -> int:
+def check_points(n: float, what: str, cap: int, flag: str = "--max-points",
+                 noun: str = "design points") -> int:
     """Check the size of a sweep against its cap before anything is allocated.
+
+    Every command that sweeps checks its point count here, so all refuse the
+    same way: ``1,000,000 design points (--altitude-ft 1000 values × --payload-lb
+    1000 values) exceed --max-points 20000; pass --max-points 1000000 to go past it``.
 
     Parameters
     ----------
     n : float
-        Number of points the inputs ask for (may be huge; not allocated).
+        Number of points the inputs ask for (may be huge; not allocated): the
+        product of the counts of the sweep's axes.
     what : str
         Which inputs ask for them, e.g. ``"--from-ft 0 --to-ft 1e+09 --step-ft 1"``.
     cap : int
         The largest number allowed.
     flag : str
         The flag that raises the cap.
+    noun : str
+        What a point is, in the message (``"altitudes"``, ``"cable steps"``).
 
     Returns
     -------
@@ -473,8 +482,8 @@ def check_points(n: float, what: str, cap: int, flag: str = "--max-points") -> i
     """
     if not n <= cap:
         need = f"{math.ceil(n):d}" if math.isfinite(n) else "N"
+        count = f"{n:,.0f}" if math.isfinite(n) else "infinitely many"
         raise ValueError(
-            f"{what} asks for {n:,.0f} points; the cap is {cap:,} "
-            f"(give {flag} {need} to go past it deliberately)"
+            f"{count} {noun} ({what}) exceed {flag} {cap}; pass {flag} {need} to go past it"
         )
     return int(n)

@@ -116,7 +116,8 @@ def test_atmosphere_sweep_is_capped_before_allocation(capsys):
     code, _ = run("atmosphere", "--from-ft", "0", "--to-ft", "100000", "--step-ft", "0.01")
     err = capsys.readouterr().err
     assert code == 2 and time.perf_counter() - t0 < 2.0
-    assert "10,000,001 points" in err and "cap is 100,000" in err and "--max-points" in err
+    assert "10,000,001 altitudes" in err and "exceed --max-points 20000" in err
+    assert "pass --max-points 10000001 to go past it" in err
     code, _ = run("atmosphere", "--from-ft", "0", "--to-ft", "1e9", "--step-ft", "1")
     assert code == 2 and "--to-ft must lie in" in capsys.readouterr().err
     code, text = run("atmosphere", "--from-ft", "0", "--to-ft", "10", "--step-ft", "1",

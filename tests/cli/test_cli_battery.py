@@ -48,6 +48,8 @@ OUT_OF_RANGE: dict[tuple[str, str], list[str]] = {
     ("atmosphere", "--step-ft"): ["0", "-1", "1e-3"],
     ("atmosphere", "--purity"): ["0", "-0.5", "1.5"],
     ("atmosphere", "--max-points"): ["0", "-5"],
+    ("size", "--max-points"): ["0", "-5"],
+    ("cable", "--max-points"): ["0", "-5"],
     ("cable", "--breaking-strength-lb"): ["0", "-1"],
     ("cable", "--top-altitude-ft"): ["-100", "1e9"],
     ("cable", "--lift-lb"): ["-1", "0"],

@@ -248,9 +248,11 @@ def _refusal_cost(fn) -> tuple[float, int, str]:
 
 
 @pytest.mark.parametrize("argv, cap_text", [
-    (["atmosphere", "--from-ft", "0", "--to-ft", "100000", "--step-ft", "0.01"], "cap is 100,000"),
-    (["atmosphere", "--from-ft", "0", "--to-ft", "150000", "--step-ft", "1e-9"], "cap is 100,000"),
-    (["atmosphere", "--altitude-ft", *["0"] * 11, "--max-points", "10"], "cap is 10"),
+    (["atmosphere", "--from-ft", "0", "--to-ft", "100000", "--step-ft", "0.01"],
+     "exceed --max-points 20000"),
+    (["atmosphere", "--from-ft", "0", "--to-ft", "150000", "--step-ft", "1e-9"],
+     "exceed --max-points 20000"),
+    (["atmosphere", "--altitude-ft", *["0"] * 11, "--max-points", "10"], "exceed --max-points 10"),
 ])
 def test_atmosphere_sweeps_are_refused_before_allocation(argv, cap_text):
     import io
