@@ -17,6 +17,7 @@ import argparse
 import sys
 from typing import IO, TYPE_CHECKING, Any, Callable
 
+from .caps import add_max_points, check_sweep, max_points
 from .options import add_case_options, add_command, case_from_args, check_flag
 from .output import emit
 
@@ -26,12 +27,14 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
     from ..decks.loading import Case
     from ..tethered.builder import BalloonDesign, BuiltBalloon
 
-__all__ = ["DESIGN_KINDS", "COLUMNS", "BAND_COLUMNS", "add_commands", "design_from_case",
-           "stability_frame", "estimated_note", "dynamics_columns"]
+__all__ = ["DESIGN_KINDS", "COLUMNS", "DEFAULT_WINDS", "BAND_COLUMNS", "add_commands",
+           "design_from_case", "stability_frame", "estimated_note", "dynamics_columns"]
 
 #: the columns of ``tbal stability``, in order.
 COLUMNS = ("wind_kt", "motion", "natural_frequency_rad_s", "damping_ratio", "time_to_half_s",
            "stable", "downwind_ft", "altitude_ft", "tension_lb")
+#: winds of a map when ``--wind-kt`` is not given (1 kt to the survival wind).
+DEFAULT_WINDS: int = 20
 #: what ``--band`` adds.
 BAND_COLUMNS = ("damping_ratio_min", "damping_ratio_max", "max_real_min_1_s", "max_real_max_1_s",
                 "band_verdict")
@@ -92,16 +95,23 @@ def _reference_altitude(built: BuiltBalloon) -> float | None:
     return None if d is None or d.design_altitude_ft is None else float(d.design_altitude_ft)
 
 
-def stability_frame(built: BuiltBalloon, winds_kt, band: bool = False) -> pd.DataFrame:
+def stability_frame(built: BuiltBalloon, winds_kt, band: bool = False, *,
+                    max_winds: int | None = None,
+                    on_wind: Callable[[], object] | None = None) -> pd.DataFrame:
     """One row per wind and motion: the least-damped mode and the equilibrium.
 
     Parameters
     ----------
     built : BuiltBalloon
     winds_kt : sequence of float or None
-        Winds at the design altitude, kt; 20 from 1 kt to the survival wind if None.
+        Winds at the design altitude, kt; :data:`DEFAULT_WINDS` from 1 kt to the survival
+        wind if None.
     band : bool
         Add the band's edges (:func:`tbal.tethered.stability_map.stability_band`).
+    max_winds : int, optional
+        Cap on the winds (:data:`tbal.tethered.stability_map.MAX_WINDS` by default).
+    on_wind : callable, optional
+        Called after each wind of each map is solved (a progress bar's ``update``).
 
     Returns
     -------
@@ -113,11 +123,14 @@ def stability_frame(built: BuiltBalloon, winds_kt, band: bool = False) -> pd.Dat
     from ..tethered.stability_band import stability_band
 
     h = _reference_altitude(built)
-    m = sm.stability_map(built.system, winds_kt, reference_altitude_ft=h)
+    kw = dict(reference_altitude_ft=h, n_winds=DEFAULT_WINDS, on_wind=on_wind,
+              max_winds=sm.MAX_WINDS if max_winds is None else int(max_winds))
+    whole = stability_band(built, winds_kt, **kw) if band else None
+    m = whole.nominal if whole is not None else sm.stability_map(built.system, winds_kt, **kw)
     df = m.to_frame()
     out = df[list(COLUMNS)].copy()
-    if band:
-        b = stability_band(built, winds_kt, reference_altitude_ft=h).to_frame()
+    if whole is not None:
+        b = whole.to_frame()
         out[list(BAND_COLUMNS[:-1])] = b[list(BAND_COLUMNS[:-1])].to_numpy()
         out["band_verdict"] = b["verdict"].to_numpy()
     if df["reason"].astype(bool).any():
@@ -172,17 +185,21 @@ def _knot() -> float:
 
 
 def _cmd_stability(args: argparse.Namespace, out: IO[str]) -> int:
+    from ..booktools.progress import progress
     from ..tethered.builder import build
-    from ..tethered.stability_map import MAX_WINDS
+    from ..tethered.stability_band import BAND_MAPS
 
     case = case_from_args(args, tuple(DESIGN_KINDS))
     winds = None
     if args.wind_kt is not None:
         winds = tuple(check_flag(w, "--wind-kt", 0.0, unit="kt") for w in args.wind_kt)
-        if len(winds) > MAX_WINDS:
-            raise ValueError(f"--wind-kt takes at most {MAX_WINDS} winds, got {len(winds)}")
+    n = check_sweep(args, (("--wind-kt", DEFAULT_WINDS if winds is None else len(winds)),),
+                    noun="winds")
     built = build(design_from_case(case, bool(args.set)))
-    frame = stability_frame(built, winds, band=args.band)
+    with progress(total=n * (BAND_MAPS if args.band else 1), desc="stability map",
+                  unit="wind") as bar:
+        frame = stability_frame(built, winds, band=args.band, max_winds=max_points(args),
+                                on_wind=bar.update)
     emit(frame, args.format, out)
     print(f"tbal stability: note: estimated inputs: {estimated_note(built)}", file=sys.stderr)
     return 0
@@ -207,6 +224,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--wind-kt", type=float, nargs="+",
                    help="winds at the design altitude, kt (the deck's wind profile scaled); "
                    "default 20 winds from 1 kt to the survival wind")
+    add_max_points(p, "winds")
     p.add_argument("--band", action="store_true",
                    help="add the band over the estimated inputs (rate damping 0.5-2x, "
                    "confluence point +-0.05 hull lengths, fin lift 0.7-1.3x)")

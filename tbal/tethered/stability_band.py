@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from functools import lru_cache
+from typing import Callable
 
 import numpy as np
 import pandas as pd
@@ -20,13 +21,16 @@ from ..validation import check_array, check_positive
 from .builder import BalloonDesign, BuiltBalloon, build
 from .equilibrium import Equilibrium, equilibrium, equilibrium_from
 from .linear import lateral, longitudinal
-from .stability_map import NEUTRAL_1_S, MOTIONS, StabilityMap, motion_verdict, stability_map
+from .stability_map import (MAX_WINDS, NEUTRAL_1_S, MOTIONS, StabilityMap, motion_verdict,
+                            stability_map)
 from .system import TetheredBalloon
 
-__all__ = ["BandSample", "StabilityBand", "stability_band", "damping_margin", "damping_sweep",
-           "damping_for_ratio"]
+__all__ = ["BAND_MAPS", "BandSample", "StabilityBand", "stability_band", "damping_margin",
+           "damping_sweep", "damping_for_ratio"]
 
 _NAN = float("nan")
+#: the maps one band solves: the nominal and both edges of each of its three inputs.
+BAND_MAPS: int = 7
 
 
 
@@ -186,7 +190,9 @@ def _built(design: BalloonDesign) -> BuiltBalloon:
 def stability_band(built: BuiltBalloon, winds_kt=None, *, damping: tuple[float, float] = (0.5, 2.0),
                    confluence_shift_hull_lengths: float = 0.05,
                    fin_lift_factor: tuple[float, float] = (0.7, 1.3),
-                   reference_altitude_ft: float | None = None, n_winds: int = 20) -> StabilityBand:
+                   reference_altitude_ft: float | None = None, n_winds: int = 20,
+                   max_winds: int = MAX_WINDS,
+                   on_wind: Callable[[], object] | None = None) -> StabilityBand:
     """The stability map over the estimated inputs, one input at a time at each edge.
 
     * ``rate_damping_scale``: the system's ``aero_damping_scale`` at ``damping``'s edges
@@ -210,8 +216,10 @@ def stability_band(built: BuiltBalloon, winds_kt=None, *, damping: tuple[float, 
         Edges of the factor on the fin lift slopes (> 0).
     reference_altitude_ft : float, optional
         As :func:`stability_map`; the nominal's C altitude by default (then used for all).
-    n_winds : int
+    n_winds, max_winds : int
         As :func:`stability_map`.
+    on_wind : callable, optional
+        As :func:`stability_map`: called after each wind of each of the seven maps.
 
     Returns
     -------
@@ -224,8 +232,9 @@ def stability_band(built: BuiltBalloon, winds_kt=None, *, damping: tuple[float, 
     dx = float(check_array(confluence_shift_hull_lengths, "confluence_shift_hull_lengths", 0.0, 0.5))
     sys0 = built.system
     nominal = stability_map(sys0, winds_kt, reference_altitude_ft=reference_altitude_ft,
-                            n_winds=n_winds)
-    kw = dict(reference_altitude_ft=nominal.reference_altitude_ft)
+                            n_winds=n_winds, max_winds=max_winds, on_wind=on_wind)
+    kw = dict(reference_altitude_ft=nominal.reference_altitude_ft, max_winds=max_winds,
+              on_wind=on_wind)
     winds = tuple(p.wind_kt for p in nominal.points)
     # the samples' wind labels stay the nominal's: their own profiles are the same
     scale0 = sys0.aero_damping_scale

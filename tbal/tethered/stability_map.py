@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from functools import lru_cache
+from typing import Callable
 
 import numpy as np
 import pandas as pd
@@ -279,6 +280,12 @@ def _point(system: TetheredBalloon, wind_kt: float, factor: float,
 @lru_cache(maxsize=512)
 def _map_cached(system: TetheredBalloon, winds_kt: tuple[float, ...] | None,
                 reference_altitude_ft: float | None, n_winds: int) -> StabilityMap:
+    return _solve_map(system, winds_kt, reference_altitude_ft, n_winds, None)
+
+
+def _solve_map(system: TetheredBalloon, winds_kt: tuple[float, ...] | None,
+               reference_altitude_ft: float | None, n_winds: int,
+               on_wind: Callable[[], object] | None) -> StabilityMap:
     h, v_ref = _reference(system, reference_altitude_ft)
     if v_ref <= 0.0:
         raise ValueError(f"the system's wind at the reference altitude {h:.0f} ft is calm; "
@@ -291,6 +298,8 @@ def _map_cached(system: TetheredBalloon, winds_kt: tuple[float, ...] | None,
         w = winds[i]
         pts[i], eq = _point(system, w, w / v_ref, start)
         start = eq if eq is not None else start
+        if on_wind is not None:
+            on_wind()
     return StabilityMap(system.label, h, v_ref, SURVIVAL_FACTOR * v_ref, tuple(pts))
 
 
@@ -305,7 +314,8 @@ def clear_map_cache() -> None:
 
 
 def stability_map(system: TetheredBalloon, winds_kt=None, *, reference_altitude_ft: float | None = None,
-                  n_winds: int = 20) -> StabilityMap:
+                  n_winds: int = 20, max_winds: int = MAX_WINDS,
+                  on_wind: Callable[[], object] | None = None) -> StabilityMap:
     """Equilibrium and least-damped modes of both motions against wind speed.
 
     Each wind scales the system's whole wind profile by ``wind / reference wind`` (the
@@ -327,6 +337,12 @@ def stability_map(system: TetheredBalloon, winds_kt=None, *, reference_altitude_
         system's own wind by default.
     n_winds : int
         Number of default winds.
+    max_winds : int
+        Cap on the number of winds (default :data:`MAX_WINDS`); raise it deliberately
+        for a finer map (each wind is one equilibrium and two linearizations).
+    on_wind : callable, optional
+        Called with no argument after each wind is solved (a progress bar's
+        ``update``); the map is then solved afresh rather than taken from the memo.
 
     Returns
     -------
@@ -340,9 +356,12 @@ def stability_map(system: TetheredBalloon, winds_kt=None, *, reference_altitude_
     """
     if winds_kt is not None:
         w = check_array(winds_kt, "winds_kt", 0.0, np.inf, unit="kt").ravel()
-        if not 1 <= w.size <= MAX_WINDS:
-            raise ValueError(f"winds_kt must hold 1 to {MAX_WINDS} winds, got {w.size}")
+        if not 1 <= w.size <= max_winds:
+            raise ValueError(f"winds_kt must hold 1 to {max_winds} winds (max_winds), "
+                             f"got {w.size}")
         winds_kt = tuple(float(v) for v in w)
     h = None if reference_altitude_ft is None else float(reference_altitude_ft)
+    if on_wind is not None:
+        return _solve_map(system, winds_kt, h, int(n_winds), on_wind)
     return _map_cached(system, winds_kt, h, int(n_winds))
 

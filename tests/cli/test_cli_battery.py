@@ -50,6 +50,7 @@ OUT_OF_RANGE: dict[tuple[str, str], list[str]] = {
     ("atmosphere", "--max-points"): ["0", "-5"],
     ("size", "--max-points"): ["0", "-5"],
     ("cable", "--max-points"): ["0", "-5"],
+    ("stability", "--max-points"): ["0", "-5"],
     ("cable", "--breaking-strength-lb"): ["0", "-1"],
     ("cable", "--top-altitude-ft"): ["-100", "1e9"],
     ("cable", "--lift-lb"): ["-1", "0"],

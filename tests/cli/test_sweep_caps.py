@@ -143,6 +143,34 @@ def test_size_sweep_writes_no_bar_when_not_a_tty(monkeypatch):
     assert code == 0 and "sizing" not in err and "\r" not in err
 
 
+def test_stability_winds_are_capped_before_the_system_is_built(monkeypatch):
+    from tbal.tethered import builder
+
+    def boom(*args, **kwargs):
+        raise AssertionError("the system was built before the winds were capped")
+
+    monkeypatch.setattr(builder, "build", boom)
+    winds = [str(w) for w in range(1, 31)]
+    code, _, err = call("stability", "--case", "r1_bj_46k_nolaro", "--wind-kt", *winds,
+                        "--max-points", "20")
+    assert code == 2 and "30 winds (--wind-kt 30 values) exceed --max-points 20" in err
+    code, _, err = call("stability", "--case", "r1_bj_46k_nolaro", "--max-points", "5")
+    assert code == 2 and "20 winds" in err  # the default map's winds count too
+
+
+def test_stability_map_reports_each_wind_and_keeps_its_result():
+    from tbal import tethered
+    from tbal.tethered import stability_map as sm
+
+    system = tethered.flight_test_system(3)
+    calls = []
+    fresh = sm.stability_map(system, (4.0, 8.0), on_wind=lambda: calls.append(1))
+    assert len(calls) == 2
+    assert fresh.to_frame().equals(sm.stability_map(system, (4.0, 8.0)).to_frame())
+    with pytest.raises(ValueError, match=r"winds_kt must hold 1 to 1 winds \(max_winds\)"):
+        sm.stability_map(system, (4.0, 8.0), max_winds=1)
+
+
 # the bracket of each point is bisected to 0.01 ft³; the scalar root is within its
 # 1 ft³ tolerance (brentq, xtol=1): the two agree within that tolerance
 _ATOL_FT3 = static.XTOL_FT3
