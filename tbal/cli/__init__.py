@@ -10,7 +10,8 @@ ft``), or the file and field of a deck.  The same single error path
 (:func:`tbal.cli.entry.main`) turns a failure to write ``-o`` or standard
 output, a deck that is not UTF-8 and a numerical failure in numpy or scipy
 into such a line; no command prints a traceback.  Sweeps are capped before
-anything is allocated (``--max-points``), and deck fields the command does not
+anything is allocated (``--max-points``, :mod:`tbal.cli.caps`), long ones show a
+progress bar on an interactive stderr, and deck fields the command does not
 use are named in a warning.
 
 Modules:
@@ -18,10 +19,11 @@ Modules:
 * :mod:`tbal.cli.entry` — the entry point :func:`main` and :func:`build_parser`;
 * :mod:`tbal.cli.output` — the shared output formats (:func:`emit`, :func:`emit_sections`);
 * :mod:`tbal.cli.options` — registering a command, and the ``--case``/``--set`` deck options;
+* :mod:`tbal.cli.caps` — ``--max-points`` of every sweep and the memory budget of its output;
 * one module per command family: :mod:`tbal.cli.data` (``atmosphere``,
   ``scorecard``, ``cases``), :mod:`tbal.cli.design` (R1: ``cable``, ``weight``,
   ``system``, ``size``), :mod:`tbal.cli.dynamics` (``modes``),
-  :mod:`tbal.cli.rerun` (``rerun``).
+  :mod:`tbal.cli.stability` (``stability``), :mod:`tbal.cli.rerun` (``rerun``).
 
 No module of this package imports numpy, pandas or the physics at import
 time: each command imports what it needs when it runs, so ``tbal --help``
