@@ -389,6 +389,7 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
         for name in ("step_ft", "lift_lb", "drag_lb", "ground_altitude_ft", "top_altitude_ft",
                      "safety_factor", "cd"):
             msg = msg.replace(name, "--" + name.replace("_", "-"))
+        msg = msg.replace("max_steps", "--max-points")  # the solver's cap is the flag's
         if args.top_altitude_ft is None and getattr(args, "altitude_ft", None) is not None:
             msg = msg.replace("--top-altitude-ft", "--top-altitude-ft (the deck's altitude, given "
                               "by --altitude-ft)", 1)

@@ -83,6 +83,12 @@ def test_cable_steps_are_capped_before_solving(monkeypatch):
     assert "5,000,000 cable steps" in err and "pass --max-points 5000000 to go past it" in err
 
 
+def test_cable_default_steps_over_a_low_cap_name_the_flag():
+    code, _, err = call("cable", "--case", "r1_bj_46k_nolaro", "--max-points", "5")
+    assert code == 2 and "above the cap --max-points = 5" in err
+    assert "pass a larger --max-points" in err and "max_steps" not in err
+
+
 def test_atmosphere_huge_request_is_refused_fast_without_allocating():
     tracemalloc.start()
     try:
