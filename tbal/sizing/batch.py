@@ -130,7 +130,8 @@ def minimum_static_volumes(
     ex = check_range(excess_buoyancy, "excess_buoyancy", 0.0, 0.499)
     lo0, hi = (float(x) for x in volume_range_ft3)
     if not 0.0 < lo0 < hi:
-        raise ValueError(f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
+        raise ValueError(
+            f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
     fixed_wt = None
     if tether_strength_lb is not None:
         try:
