@@ -11,7 +11,8 @@ import argparse
 import sys
 from typing import IO, TYPE_CHECKING, Any, Sequence
 
-from .options import add_case_options, add_command, case_from_args
+from .caps import add_max_points, check_sweep, max_points
+from .options import add_case_options, add_command, case_from_args, check_points
 from .output import emit, emit_sections
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
@@ -19,7 +20,7 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
 
     from ..sizing import SystemSummary
 
-__all__ = ["add_commands", "system_frame", "cable_inputs", "report_checks"]
+__all__ = ["SIZE_BATCH", "add_commands", "system_frame", "cable_inputs", "report_checks"]
 
 _KINDS = ("r1_system",)
 _SYSTEM_FLAGS = {
@@ -243,6 +244,7 @@ def _weight_wind_rows(frame: pd.DataFrame, winds) -> pd.DataFrame:
 
 
 def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
+    import numpy as np
     import pandas as pd
 
     from .. import sizing
@@ -260,43 +262,51 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
                               ("--altitude-ft", altitudes), ("--payload-lb", payloads)) if not v]
     if missing:
         raise ValueError(f"missing {', '.join(missing)} (or give --case)")
+    n = check_sweep(args, (("--altitude-ft", len(altitudes)), ("--payload-lb", len(payloads))))
     shortfall = args.amgal_shortfall if args.amgal_shortfall is not None else base.get(
         "amgal_shortfall", 0.0)
     for h in altitudes:  # bad winds refused before any sizing, naming the flag or field
         _design_winds(args, base, float(h))
-    winds = {n: getattr(args, n) if getattr(args, n) is not None else base.get(n)
-             for n in _WIND_FIELDS}
+    winds = {f: getattr(args, f) if getattr(args, f) is not None else base.get(f)
+             for f in _WIND_FIELDS}
     rows = []
-    grid = [(h, p) for h in altitudes for p in payloads]
+    grid = [(float(h), float(p)) for h in altitudes for p in payloads]
     estimated: list[str] = []
     reasons: list[str] = []
     notes: list[str] = []
-    for h, p in progress(grid, desc="static solutions", unit="case"):
-        try:
-            r = sizing.size(
-                shape, float(h), float(p), tether_kind, excess_buoyancy=args.excess_buoyancy,
-                amgal_shortfall=shortfall, tether_strength_lb=args.tether_strength_lb,
-                **winds,
-            )
-            v, note, feas, extra = r.volume_ft3, "; ".join(r.reasons), r.feasible, r.extrapolated
-            where = f"{float(h):g} ft, {float(p):g} lb: "
-            reasons += [where + x for x in r.reasons]
-            notes += [where + x for x in r.extrapolation]
-        except ValueError as exc:
-            if len(grid) == 1:
-                raise
-            v, note, feas, extra = float("nan"), str(exc), False, False
-        row = dict(zip(_SIZE_COLUMNS, (shape, tether_kind, float(h), float(p),
-                                       args.excess_buoyancy, v, feas, extra, note)))
-        dw = _design_winds(args, base, float(h))
-        row.update(survival_wind_kt=dw.survival_kt, operational_wind_kt=dw.operational_kt,
-                   wind_source=dw.source)
-        if args.dynamics:
-            dyn = _size_dynamics(shape, float(h), float(p), tether_kind, v, shortfall,
-                                 estimated, winds)
-            # the design winds keep their names; the map's winds at C get a prefix
-            row.update({("dynamics_" + k if k in row else k): x for k, x in dyn.items()})
-        rows.append(row)
+    options = dict(excess_buoyancy=args.excess_buoyancy, amgal_shortfall=shortfall,
+                   tether_strength_lb=args.tether_strength_lb, **winds)
+    with progress(total=n, desc="sizing", unit="point") as bar:
+        for start in range(0, n, SIZE_BATCH):  # root-finds of a batch at once, then its checks
+            part = grid[start:start + SIZE_BATCH]
+            sweep = sizing.minimum_static_volumes(
+                shape, np.array([h for h, _ in part]), np.array([p for _, p in part]),
+                tether_kind, **options)
+            for (h, p), v, why in zip(part, sweep.volume_ft3, sweep.reasons):
+                try:
+                    if why:
+                        raise ValueError(why)
+                    r = sizing.sizing_result(shape, h, p, tether_kind, float(v), **options)
+                    v, note, feas, extra = r.volume_ft3, "; ".join(r.reasons), r.feasible, \
+                        r.extrapolated
+                    where = f"{h:g} ft, {p:g} lb: "
+                    reasons += [where + x for x in r.reasons]
+                    notes += [where + x for x in r.extrapolation]
+                except ValueError as exc:
+                    if n == 1:
+                        raise
+                    v, note, feas, extra = float("nan"), str(exc), False, False
+                row = dict(zip(_SIZE_COLUMNS, (shape, tether_kind, h, p, args.excess_buoyancy,
+                                               v, feas, extra, note)))
+                dw = _design_winds(args, base, h)
+                row.update(survival_wind_kt=dw.survival_kt, operational_wind_kt=dw.operational_kt,
+                           wind_source=dw.source)
+                if args.dynamics:
+                    dyn = _size_dynamics(shape, h, p, tether_kind, v, shortfall, estimated, winds)
+                    # the design winds keep their names; the map's winds at C get a prefix
+                    row.update({("dynamics_" + k if k in row else k): x for k, x in dyn.items()})
+                rows.append(row)
+                bar.update()
     frame = pd.DataFrame(rows)
     if not frame["note"].any():
         frame = frame.drop(columns="note")
@@ -305,6 +315,10 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
         print(f"tbal size: note: estimated inputs: {n}", file=sys.stderr)
     return report_checks("size", reasons, notes, args.strict)
 
+
+#: design points ``tbal size`` root-finds together (:func:`tbal.sizing.minimum_static_volumes`);
+#: the progress bar advances as each batch's systems are checked.
+SIZE_BATCH: int = 500
 
 _SIZE_COLUMNS = ("shape", "tether_kind", "altitude_ft", "payload_lb", "excess_buoyancy",
                  "minimum_volume_ft3", "feasible", "extrapolated", "note")
@@ -428,18 +442,25 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
     scale = scale * float(inputs.get("profile_scale", 1.0))  # a deck's site wind at the balloon
     if args.step_ft is not None and not args.step_ft > 0:
         raise ValueError(f"--step-ft must be > 0 ft; got {args.step_ft:g}")
+    cap = max_points(args)
+    if args.step_ft is not None:  # the steps over the height, counted before any is solved
+        height = top - args.ground_altitude_ft
+        check_points(max(height, 0.0) / args.step_ft,
+                     f"{height:g} ft of height at --step-ft {args.step_ft:g}", cap,
+                     noun="cable steps")
     try:
         sol = cable.solve(
             inputs["tether"], top, float(inputs["lift_lb"]),
             float(inputs["drag_lb"]), wind_fps=lambda h: scale * profile(h), cd=args.cd,
             method=args.method, step_ft=args.step_ft, ground_altitude_ft=args.ground_altitude_ft,
-            safety_factor=sf,
+            safety_factor=sf, max_steps=cap,
         )
     except ValueError as exc:
         msg = str(exc)
         for name in ("step_ft", "lift_lb", "drag_lb", "ground_altitude_ft", "top_altitude_ft",
                      "safety_factor", "cd"):
             msg = msg.replace(name, "--" + name.replace("_", "-"))
+        msg = msg.replace("max_steps", "--max-points")  # the solver's cap is the flag's
         if args.top_altitude_ft is None and getattr(args, "altitude_ft", None) is not None:
             msg = msg.replace("--top-altitude-ft", "--top-altitude-ft (the deck's altitude, given "
                               "by --altitude-ft)", 1)
@@ -521,6 +542,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ground-altitude-ft", type=float, default=0.0, help="tether site altitude, ft")
     p.add_argument("--cd", type=float, default=1.1, help="cable drag coefficient")
     p.add_argument("--profile", action="store_true", help="also print the profile, step by step")
+    add_max_points(p, "cable steps over the height")
     _add_strict(p)
 
     p = add_command(
@@ -575,4 +597,5 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--dynamics", action="store_true",
                    help="add the sized system's stability verdicts at its operational and "
                    "survival winds (built from its geometry: estimated inputs)")
+    add_max_points(p, "design points (altitudes × payloads)")
     _add_strict(p)

@@ -131,3 +131,21 @@ def test_survival_below_operational_is_refused_with_r1_ratio():
 def test_no_solution_in_a_site_wind_names_the_wind():
     with pytest.raises(ValueError, match="no static solution.*in a 400 kt survival wind"):
         sizing.minimum_static_volume("bj", 20_000.0, 600.0, "amgal", survival_wind_kt=400.0)
+
+
+@pytest.mark.parametrize("winds", [dict(survival_wind_kt=60.0), dict(operational_wind_kt=30.0),
+                                   dict()])
+def test_batch_volumes_use_the_site_winds_as_the_point_solve(winds):
+    altitudes = np.array([500.0, 1000.0, 3000.0])
+    sweep = sizing.minimum_static_volumes("bj", altitudes, PAYLOAD_LB, "nolaro", **winds)
+    loop = [sizing.minimum_static_volume("bj", h, PAYLOAD_LB, "nolaro", **winds)
+            for h in altitudes]
+    assert sweep.solved.all()
+    assert_allclose(sweep.volume_ft3, loop, rtol=0, atol=1.0)
+
+
+def test_batch_volumes_grow_with_the_site_survival_wind():
+    calm_site = sizing.minimum_static_volumes("bj", [1000.0], PAYLOAD_LB, "nolaro")
+    windy_site = sizing.minimum_static_volumes("bj", [1000.0], PAYLOAD_LB, "nolaro",
+                                               survival_wind_kt=60.0)
+    assert windy_site.volume_ft3[0] > calm_site.volume_ft3[0] + 1_000.0
