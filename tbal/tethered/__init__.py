@@ -17,6 +17,9 @@ lateral (10th order) roots, Tables VIII-IX             ``longitudinal``, ``later
 modes: labels, nearest printed mode                    :mod:`.modes`
 §II.C, §V simulation: gusts, integrator, damping       :mod:`.simulation` (API), :mod:`.gusts`,
 thresholds, R3's simulated cases                       :mod:`.integrator`, :mod:`.damping`
+beyond R3: wind changes of the whole profile (speed    :mod:`.wind_shifts`,
+steps and ramps, direction shifts) and the response    :mod:`.wind_response`
+to them (excursion, tension, attitude)                 (``wind_response``)
 §IV pilot-balloon winds and their direction            :mod:`.winds`
 conventions
 Tables I-IX, VI flight log: runs 1-5, printout case    :mod:`.cases` (``flight_test_system``,

@@ -26,6 +26,7 @@ The model (a Lagrangian formulation with generalized forces from virtual work):
 * gravity on links, payload and balloon (weight at G), buoyancy at B;
 * normal drag on every link, at the link midpoint (R3) or integrated along the
   link with Gauss–Legendre quadrature, wind and density from the profile there;
+* the air: the wind profile U(h) along +X, or U(h)·f(t) (``wind_change``), and a uniform gust;
 * balloon aerodynamics from the air velocity relative to body points chosen by
   ``airspeed_point`` (dynamic pressure; R3: G), ``angle_of_attack_point``
   (R3: the confluence point C) and ``sideslip_point`` (R3: G); forces and
@@ -198,7 +199,8 @@ def _mass(c: EquationConstants, k: _Kinematics) -> np.ndarray:
 
 
 def _forces(c: EquationConstants, k: _Kinematics, qd: np.ndarray, t: float, gust: Forcing | None,
-            confluence_force: Forcing | None, datum_ft: float, ops, detail: bool):
+            confluence_force: Forcing | None, datum_ft: float, ops, detail: bool,
+            wind_change: Forcing | None = None):
     """Q (…, n) and, with ``detail``, the loads of :class:`MotionLoads`."""
     s = c.system
     nl2 = k.d.shape[-1]
@@ -215,7 +217,15 @@ def _forces(c: EquationConstants, k: _Kinematics, qd: np.ndarray, t: float, gust
     rho = np.interp(heights, _DENSITY_H, _DENSITY)
     e = k.e if n_g == c.lengths.size else k.e.take(c.gauss_link, axis=-1)
     u = -vel
-    u[..., 0, :] += wind[..., :n_g]
+    if wind_change is None:              # the steady wind along +X at every height
+        u[..., 0, :] += wind[..., :n_g]
+        w0, w1, w2 = r00, r01, r02       # body components of the unit wind direction
+    else:                                # the wind at height h is U(h)·f(t)
+        mx, my, mz = (float(v) for v in np.asarray(wind_change(t), float).reshape(3))
+        u += np.array((mx, my, mz))[:, None] * wind[..., None, :n_g]
+        w0 = r00 * mx + r10 * my + r20 * mz
+        w1 = r01 * mx + r11 * my + r21 * mz
+        w2 = r02 * mx + r12 * my + r22 * mz
     if gust is not None:
         g_vec = np.asarray(gust(t), float).reshape(3)
         u += g_vec[:, None]
@@ -232,7 +242,7 @@ def _forces(c: EquationConstants, k: _Kinematics, qd: np.ndarray, t: float, gust
     rtz = r02 * vx + r12 * vy + r22 * vz
     w_p = ops.parts(wind[..., n_g:])
     # the air-data points lie in the plane of symmetry (body y = 0): ω × ρ has no y terms
-    vb = [(rtx - w * r00 + q_ * z, rty - w * r01 + r_ * x - p_ * z, rtz - w * r02 - q_ * x)
+    vb = [(rtx - w * w0 + q_ * z, rty - w * w1 + r_ * x - p_ * z, rtz - w * w2 - q_ * x)
           for w, (x, _, z) in zip(w_p, c.points)]
     vrx, vry, vrz = vb[c.i_air]
     v_a = vb[c.i_aoa]
@@ -378,7 +388,8 @@ class MotionLoads:
 
 def evaluate(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float = 0.0,
              gust: Forcing | None = None, confluence_force: Forcing | None = None,
-             datum_ft: float | None = None, accelerations: bool = False) -> MotionLoads:
+             datum_ft: float | None = None, accelerations: bool = False,
+             wind_change: Forcing | None = None) -> MotionLoads:
     """The equations of motion at one state or a batch: forces, loads, air data.
 
     Parameters
@@ -398,6 +409,9 @@ def evaluate(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float 
         system's ground altitude.
     accelerations : bool
         Also solve M(q) q̈ = Q for q̈.
+    wind_change : callable, optional
+        ``wind_change(t)`` → dimensionless (3,) f: the wind at every height h becomes
+        U(h)·f (X, Y, Z) instead of U(h) along +X (:mod:`tbal.tethered.wind_shifts`).
 
     Returns
     -------
@@ -408,7 +422,7 @@ def evaluate(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float 
     ops = _One if qb.ndim == 1 else _Many
     k = _Kinematics(c, qb, ops)
     datum = system.ground_altitude_ft if datum_ft is None else float(datum_ft)
-    qgen, extra = _forces(c, k, qdb, t, gust, confluence_force, datum, ops, True)
+    qgen, extra = _forces(c, k, qdb, t, gust, confluence_force, datum, ops, True, wind_change)
     acc = _solve(_mass(c, k), qgen) if accelerations else None
     return MotionLoads(generalized_forces=qgen, accelerations=acc, **extra)
 
@@ -438,7 +452,7 @@ def mass_matrix(system: TetheredBalloon, q: np.ndarray) -> np.ndarray:
 
 def generalized_forces(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float = 0.0,
                        gust: Forcing | None = None, confluence_force: Forcing | None = None,
-                       datum_ft: float | None = None) -> np.ndarray:
+                       datum_ft: float | None = None, wind_change: Forcing | None = None) -> np.ndarray:
     """Generalized forces Q(q, q̇, t) of the 3-D model.
 
     Parameters
@@ -456,6 +470,8 @@ def generalized_forces(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray,
     datum_ft : float, optional
         Altitude (ft MSL) of the anchor for wind and density; default the
         system's ground altitude.
+    wind_change : callable, optional
+        Change of the whole wind profile, as in :func:`evaluate`.
 
     Returns
     -------
@@ -466,13 +482,15 @@ def generalized_forces(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray,
     c = equation_constants(system)
     ops = _One if qb.ndim == 1 else _Many
     datum = system.ground_altitude_ft if datum_ft is None else float(datum_ft)
-    qgen, _ = _forces(c, _Kinematics(c, qb, ops), qdb, t, gust, confluence_force, datum, ops, False)
+    qgen, _ = _forces(c, _Kinematics(c, qb, ops), qdb, t, gust, confluence_force, datum, ops, False,
+                      wind_change)
     return qgen.reshape(shape)
 
 
 def generalized_accelerations(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray,
                               t: float = 0.0, gust: Forcing | None = None,
-                              confluence_force: Forcing | None = None) -> np.ndarray:
+                              confluence_force: Forcing | None = None,
+                              wind_change: Forcing | None = None) -> np.ndarray:
     """q̈ = M(q)⁻¹ Q(q, q̇, t) of the nonlinear 3-D model.
 
     State order ``q = (γ_1..γ_N, σ_1..σ_N, θ, ψ, φ)`` (rad), see the module
@@ -490,6 +508,8 @@ def generalized_accelerations(system: TetheredBalloon, q: np.ndarray, qdot: np.n
         ``gust(t)`` → uniform air velocity added to the wind, (3,) ft/s (X downwind, Y right, Z up).
     confluence_force : callable, optional
         ``confluence_force(t)`` → external force at C, (3,) lb (e.g. a hold-down line).
+    wind_change : callable, optional
+        Change of the whole wind profile, as in :func:`evaluate`.
 
     Returns
     -------
@@ -498,20 +518,23 @@ def generalized_accelerations(system: TetheredBalloon, q: np.ndarray, qdot: np.n
     """
     qb, qdb, shape = _pair(system, q, qdot)
     return _accelerations(equation_constants(system), qb, qdb, t, gust,
-                          confluence_force).reshape(shape)
+                          confluence_force, wind_change).reshape(shape)
 
 
 def _accelerations(c: EquationConstants, qb: np.ndarray, qdb: np.ndarray, t: float,
-                   gust: Forcing | None, confluence_force: Forcing | None) -> np.ndarray:
+                   gust: Forcing | None, confluence_force: Forcing | None,
+                   wind_change: Forcing | None = None) -> np.ndarray:
     ops = _One if qb.ndim == 1 else _Many
     k = _Kinematics(c, qb, ops)
-    qgen, _ = _forces(c, k, qdb, t, gust, confluence_force, c.system.ground_altitude_ft, ops, False)
+    qgen, _ = _forces(c, k, qdb, t, gust, confluence_force, c.system.ground_altitude_ft, ops, False,
+                      wind_change)
     return _solve(_mass(c, k), qgen)
 
 
 def state_derivative(system: TetheredBalloon, t: float, y: np.ndarray,
                      gust: Forcing | None = None,
-                     confluence_force: Forcing | None = None) -> np.ndarray:
+                     confluence_force: Forcing | None = None,
+                     wind_change: Forcing | None = None) -> np.ndarray:
     """First-order right-hand side for ``scipy.integrate.solve_ivp``.
 
     Parameters
@@ -522,7 +545,7 @@ def state_derivative(system: TetheredBalloon, t: float, y: np.ndarray,
         Time, s.
     y : ndarray
         State ``(q, q̇)``, shape ``(2(2N+3),)``: rad then rad/s.
-    gust, confluence_force : callable, optional
+    gust, confluence_force, wind_change : callable, optional
         As in :func:`generalized_accelerations`.
 
     Returns
@@ -538,7 +561,8 @@ def state_derivative(system: TetheredBalloon, t: float, y: np.ndarray,
         check_array(y, "y")
     out = np.empty(2 * n)
     out[:n] = y[n:]
-    out[n:] = _accelerations(equation_constants(system), y[:n], y[n:], t, gust, confluence_force)
+    out[n:] = _accelerations(equation_constants(system), y[:n], y[n:], t, gust, confluence_force,
+                             wind_change)
     return out
 
 

@@ -7,7 +7,9 @@ reproduced as R3 set them up: the confluence point is displaced aft or to the
 right of its equilibrium, the tether tension is halved by an artificial
 payload at the confluence point, and that payload is dropped at t = 1 s.
 Gusts are uniform air velocities added to the steady wind as functions of
-time.
+time; a wind change (:mod:`tbal.tethered.wind_shifts`) scales or turns the
+whole wind profile, so that the added air velocity grows with height as the
+wind does.
 
 Integration is split at every discontinuity of the inputs (payload release,
 gust start and end) so that no step straddles one.  The default method is
@@ -193,8 +195,8 @@ class Simulation:
     release_time_s : float or None
         When the artificial payload was dropped (None if there was none).
     stopped_s : float or None
-        Time at which |ψ| reached ``max_yaw_deg`` and the integration stopped
-        (None if it ran to the end).
+        Time at which the yaw from the wind's direction reached ``max_yaw_deg``
+        and the integration stopped (None if it ran to the end).
     n_rhs : int
         Number of model evaluations (batched Jacobian columns count once per call).
     label : str
@@ -280,10 +282,20 @@ def _check_caps(duration_s: float, dt: float, max_points: float, max_duration_s:
             f"(pass max_points={int(np.ceil(n))} to go past it deliberately)")
 
 
-def _breakpoints(gust, t_start: float, t_end: float, extra: Sequence[float]) -> list[float]:
+def _within(change, a: float, b: float):
+    """``change`` read inside the segment [a, b): at its end, the value just before ``b``
+    (a step at ``b`` belongs to the next segment)."""
+    if change is None:
+        return None
+    b_left = b - 1e-9 * max(1.0, abs(b), b - a)
+    return lambda t: change(min(t, b_left))
+
+
+def _breakpoints(gusts, t_start: float, t_end: float, extra: Sequence[float]) -> list[float]:
     pts = set(float(x) for x in extra)
-    if gust is not None:
-        pts.update(getattr(gust, "breakpoints", ()))
+    for gust in gusts:
+        if gust is not None:
+            pts.update(getattr(gust, "breakpoints", ()))
     return sorted(t for t in pts if t_start < t < t_end)
 
 
@@ -304,6 +316,7 @@ def simulate(
     label: str = "",
     max_points: int = MAX_OUTPUT_POINTS,
     max_duration_s: float = MAX_DURATION_S,
+    wind_change: Callable[[float], np.ndarray] | None = None,
 ) -> Simulation:
     """Integrate the nonlinear 3-D equations of motion.
 
@@ -339,8 +352,12 @@ def simulate(
         ``start_time_s`` to ``start_time_s + duration_s`` and ``gust`` and
         ``release_time_s`` are read on that clock.
     max_yaw_deg : float, optional
-        Stop the integration when |ψ| reaches this yaw, degrees (> 0): the
-        balloon has turned away from the wind (see :attr:`Simulation.stopped_s`).
+        Stop the integration when the yaw from the wind's direction, |ψ − χ(t)|,
+        reaches this angle, degrees (> 0): the balloon has turned away from the
+        wind (see :attr:`Simulation.stopped_s`).  χ(t) is the turn of the wind
+        made by ``wind_change`` (zero without one; a uniform gust does not count).
+        Only an outward passage counts: a balloon that a step turn leaves beyond
+        the limit is stopped only if it passes it again on its way out.
     label : str
         Case description.
     max_points : int
@@ -350,6 +367,14 @@ def simulate(
     max_duration_s : float
         Cap on ``duration_s``, s (default :data:`MAX_DURATION_S`), which bounds
         the integration's work; raise it deliberately for a longer run.
+    wind_change : callable, optional
+        ``wind_change(t)`` → dimensionless (3,) vector f: the wind at every
+        height h becomes U(h)·f (X, Y, Z) instead of U(h) along +X; a
+        :class:`~tbal.tethered.wind_shifts.WindSpeedStep`,
+        :class:`~tbal.tethered.wind_shifts.WindSpeedRamp`,
+        :class:`~tbal.tethered.wind_shifts.WindDirectionShift` or
+        :class:`~tbal.tethered.wind_shifts.WindChanges` also tells the
+        integrator where it switches.
 
     Returns
     -------
@@ -374,22 +399,26 @@ def simulate(
         raise ValueError(f"q0 and qdot0 must have shape ({n},) (2 * n_links + 3)")
     if gust is not None and not callable(gust):
         raise ValueError("gust must be callable as gust(t) -> (3,) ft/s")
+    if wind_change is not None and not callable(wind_change):
+        raise ValueError("wind_change must be callable as wind_change(t) -> (3,) wind factor")
     loaded = system.with_(payload_slug=system.payload_slug + extra) if extra > 0.0 else system
     counter = [0]
 
-    def rhs_for(sys_):
+    def rhs_for(sys_, wind_change):
         def rhs(t, y):
             counter[0] += 1
             if y.ndim == 1:
-                return np.concatenate([y[n:], generalized_accelerations(sys_, y[:n], y[n:], t, gust)])
+                return np.concatenate([y[n:], generalized_accelerations(sys_, y[:n], y[n:], t, gust,
+                                                                        wind_change=wind_change)])
             qq, vv = y[:n].T, y[n:].T
-            return np.concatenate([y[n:], generalized_accelerations(sys_, qq, vv, t, gust).T])
+            return np.concatenate([y[n:], generalized_accelerations(sys_, qq, vv, t, gust,
+                                                                    wind_change=wind_change).T])
 
         return rhs
 
     t_out = t_start + np.arange(0.0, t_end - t_start + 0.5 * dt, dt)
     t_out = t_out[t_out <= t_end]
-    edges = [t_start] + _breakpoints(gust, t_start, t_end, [t_rel] if extra > 0.0 else []) + [t_end]
+    edges = [t_start] + _breakpoints((gust, wind_change), t_start, t_end, [t_rel] if extra > 0.0 else []) + [t_end]
     y = np.concatenate([q_init, v_init])
     ts, ys = [], []
     vectorized = method in ("Radau", "BDF")
@@ -398,19 +427,28 @@ def simulate(
         psi_lim = float(check_array(max_yaw_deg, "max_yaw_deg", 0.0, np.inf, lo_open=True, unit="deg")) * DEG
         i_psi = 2 * system.n_links + 1
 
-        def yaw_limit(t, y):
-            return psi_lim - abs(y[i_psi])
+        def yaw_limit_for(change):
+            def yaw_limit(t, y):
+                if change is None:
+                    return psi_lim - abs(y[i_psi])
+                f = np.asarray(change(t), float).reshape(3)
+                turn = np.arctan2(-f[1], f[0])   # a veer (clockwise from above) turns the nose right
+                return psi_lim - abs(y[i_psi] - turn)
 
-        yaw_limit.terminal = True
-        events = yaw_limit
+            yaw_limit.terminal = True
+            yaw_limit.direction = -1.0           # only on passing the limit outward
+            return yaw_limit
     stopped = None
     for a, b in zip(edges[:-1], edges[1:]):
         sys_ = loaded if (extra > 0.0 and b <= t_rel) else system
+        change = _within(wind_change, a, b)
+        if max_yaw_deg is not None:
+            events = yaw_limit_for(change)
         last = b == t_end
         sel = t_out[(t_out >= a) & ((t_out < b) | last)]
         t_eval = np.union1d(sel, [b])
         sol = solve_ivp(
-            rhs_for(sys_), (a, b), y, method=method, t_eval=t_eval,
+            rhs_for(sys_, change), (a, b), y, method=method, t_eval=t_eval,
             rtol=rtol, atol=atol, vectorized=vectorized, events=events,
         )
         if not sol.success:

@@ -2,7 +2,12 @@
 
 This module gathers the simulation API (it was ``tbal.simulate``):
 
-* :mod:`tbal.tethered.gusts` — :class:`Gust`, :class:`GustSequence`;
+* :mod:`tbal.tethered.gusts` — :class:`Gust`, :class:`GustSequence` (uniform air
+  velocity added to the wind);
+* :mod:`tbal.tethered.wind_shifts` — :class:`WindSpeedStep`, :class:`WindSpeedRamp`,
+  :class:`WindDirectionShift`, :class:`WindChanges` (the whole wind profile scaled or turned);
+* :mod:`tbal.tethered.wind_response` — :func:`wind_response`, :class:`WindResponse`
+  (excursion, altitude loss, tension and attitude after a wind change);
 * :mod:`tbal.tethered.integrator` — :func:`simulate` (``solve_ivp`` on the
   equations of :mod:`tbal.tethered.equations`), :class:`Simulation`,
   :func:`release_test`, :func:`displaced_coordinates`,
@@ -29,6 +34,8 @@ from .cases import r3_gust_response, r3_run3_release, r3_run5_release
 from .damping import (LATERAL_DAMPING_DERIVATIVES, diverges, linear_damping_threshold,
                       nonlinear_damping_threshold, scale_lateral_damping)
 from .gusts import Gust, GustSequence
+from .wind_response import WindResponse, wind_response
+from .wind_shifts import WindChanges, WindDirectionShift, WindSpeedRamp, WindSpeedStep
 from .integrator import (MAX_DURATION_S, MAX_OUTPUT_POINTS, Simulation, artificial_payload_slug,
                          displaced_coordinates, lateral_velocity_rates, r3_lateral_program_conditions, release_test,
                          simulate)
@@ -38,6 +45,12 @@ __all__ = [
     "MAX_DURATION_S",
     "Gust",
     "GustSequence",
+    "WindSpeedStep",
+    "WindSpeedRamp",
+    "WindDirectionShift",
+    "WindChanges",
+    "WindResponse",
+    "wind_response",
     "LATERAL_DAMPING_DERIVATIVES",
     "scale_lateral_damping",
     "displaced_coordinates",
