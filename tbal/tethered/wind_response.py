@@ -236,13 +236,16 @@ def wind_response(
     sim = simulate(system, duration_s, wind_change=wind_change, output_step_s=output_step_s,
                    max_yaw_deg=limit, label=label, **kwargs)
     n = system.n_links
-    tens_a, tens_c, acc = [], [], []
-    for t, q, qd in zip(sim.t_s, sim.q, sim.qdot):
-        loads = evaluate(system, q, qd, float(t), wind_change=wind_change, accelerations=True)
-        tens_a.append(loads.tension_lb[0])
-        tens_c.append(loads.tension_lb[-1])
-        acc.append(loads.accelerations)
-    qdd = np.asarray(acc)
+    tension = np.empty((sim.t_s.size, n + 1))
+    qdd = np.empty_like(sim.q)
+    factors = np.array([np.asarray(wind_change(float(t)), float).reshape(3) for t in sim.t_s])
+    _, group = np.unique(factors, axis=0, return_inverse=True)
+    for g in np.unique(group):              # one batched evaluation per distinct wind
+        rows = np.flatnonzero(group.reshape(-1) == g)
+        loads = evaluate(system, sim.q[rows], sim.qdot[rows], float(sim.t_s[rows[0]]),
+                         wind_change=wind_change, accelerations=True)
+        tension[rows], qdd[rows] = loads.tension_lb, loads.accelerations
+    tens_a, tens_c = tension[:, 0], tension[:, -1]
     # C's acceleration along the trajectory: second difference of its position, exact to O(h²)
     h = 1e-2
     pos = [point_positions(system, sim.q + sgn * h * sim.qdot + 0.5 * h * h * qdd)["confluence"]

@@ -8,9 +8,16 @@ part                  what it holds
                       equilibrium against R1 Table XIV's cables, R3's balloon on
                       its band of damping scales against the run 3 flight test,
                       and a reader's design (sized or given) with its map and band
+``cases``             one R1 system per shape through changes of its wind (speed
+                      step and ramp from the operational to the survival wind,
+                      direction step and ramp): excursion, altitude loss, tension
+                      against the tether's rating, attitude
+``figures``           the wind-change responses against time
+``prose``             phrases whose words depend on a computed result
 ====================  ============================================================
 
-The physics is :mod:`tbal.tethered.stability_map` and :mod:`tbal.tethered.stability_band`;
+The physics is :mod:`tbal.tethered.stability_map`, :mod:`tbal.tethered.stability_band` and
+:mod:`tbal.tethered.wind_response`;
 this family only composes it with the reports' numbers (:mod:`tbal.published`) for the
 chapters ``book/beyond/*``.  It registers no rows: the quantities it compares with R1 are
 scored once already (R1 Table XIV) and the rest is prediction.
@@ -18,7 +25,7 @@ scored once already (R1 Table XIV) and the rest is prediction.
 
 from importlib import import_module
 
-__all__ = ["findings"]
+__all__ = ["findings", "cases", "figures", "prose"]
 
 
 def __getattr__(name: str):

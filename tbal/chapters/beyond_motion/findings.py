@@ -7,7 +7,8 @@
   continuous-cable reproduction of R1 Table XIV and R1's printed values;
 * :func:`r3_band` — R3's balloon (its printed inputs) over damping scales, and where the run 3
   flight test falls on it;
-* :func:`reader_built` — a reader's design (sized by R1's rules or of a given volume).
+* :func:`reader_built` — a reader's design (sized by R1's rules or of a given volume);
+* :func:`fin_stabilized` — the systems whose lateral roots the band's strongest fins make stable.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from ...tethered.stability_map import StabilityMap, stability_map
 from ...units import KNOT_FPS
 
 __all__ = ["r1_built", "r1_maps", "map_summary", "band_winds", "r1_bands", "band_summary",
-           "nlink_vs_xiv", "r3_band", "reader_built"]
+           "nlink_vs_xiv", "r3_band", "reader_built", "fin_stabilized"]
 
 
 @lru_cache(maxsize=None)
@@ -219,3 +220,29 @@ def reader_built(shape: str, altitude_ft: float, payload_lb: float, tether_kind:
         from dataclasses import replace
         d = replace(d, wind=d.wind.scaled(wind_scale))
     return build(d)
+
+
+def fin_stabilized(damping: tuple[float, float] = (0.5, 2.0), shift: float = 0.05,
+                   fins: tuple[float, float] = (0.7, 1.3)) -> tuple[str, ...]:
+    """The systems laterally unstable as estimated whose lateral roots all turn stable at the
+    band's upper fin-lift edge, at the operational wind (:func:`r1_bands`).
+
+    Parameters
+    ----------
+    damping, shift, fins
+        The band's ranges, as :func:`r1_bands`.
+
+    Returns
+    -------
+    tuple of str
+        System names (``"gac1649_80k_nolaro"``, ...), in :func:`r1_system_names` order.
+    """
+    out = []
+    for name, band in r1_bands(damping, shift, fins).items():
+        nominal = band.nominal.points
+        winds = np.array([p.wind_kt for p in nominal])
+        p = nominal[int(np.argmin(np.abs(winds - band.nominal.reference_wind_kt)))]
+        row = band.sensitivity("lateral").loc["fin_lift_factor"]
+        if p.lateral is not None and not p.lateral.stable and row["max_real_high_1_s"] < 0.0:
+            out.append(name.removeprefix("r1_"))
+    return tuple(out)
