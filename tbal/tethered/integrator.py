@@ -418,7 +418,8 @@ def simulate(
 
     t_out = t_start + np.arange(0.0, t_end - t_start + 0.5 * dt, dt)
     t_out = t_out[t_out <= t_end]
-    edges = [t_start] + _breakpoints((gust, wind_change), t_start, t_end, [t_rel] if extra > 0.0 else []) + [t_end]
+    inner = _breakpoints((gust, wind_change), t_start, t_end, [t_rel] if extra > 0.0 else [])
+    edges = [t_start] + inner + [t_end]
     y = np.concatenate([q_init, v_init])
     ts, ys = [], []
     vectorized = method in ("Radau", "BDF")

@@ -3,6 +3,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from tbal.tethered import flight_test_system
@@ -199,3 +201,23 @@ def test_a_wind_change_must_be_callable(run3):
         wind_response(run3, 1.3, 5.0)
     with pytest.raises(ValueError, match="wind_change"):
         simulate(run3, 5.0, wind_change=(1.3, 0.0, 0.0))
+
+
+# --- the input domain ---------------------------------------------------------------------
+
+@settings(max_examples=60, deadline=None)
+@given(factor=st.floats(-5.0, 15.0) | st.just(float("nan")), turn=st.floats(-400.0, 400.0),
+       start=st.floats(-10.0, 100.0), ramp=st.floats(-5.0, 50.0), t=st.floats(-10.0, 200.0))
+def test_a_change_is_finite_in_range_and_refused_outside_only_by_value_error(factor, turn, start,
+                                                                              ramp, t):
+    try:
+        change = WindChanges((WindSpeedRamp(factor, ramp, start), WindDirectionShift(turn, start, ramp)))
+    except ValueError:
+        assert not (0.0 < factor <= 10.0 and -180.0 <= turn <= 180.0 and start >= 0.0 and ramp > 0.0)
+        return
+    f = change(t)
+    assert np.isfinite(f).all() and f[2] == 0.0
+    s = change.speed_factor(t)
+    assert min(1.0, factor) - 1e-12 <= s <= max(1.0, factor) + 1e-12
+    assert_allclose(np.hypot(f[0], f[1]), s, rtol=1e-12)
+    assert abs(change.turn_rad(t)) <= abs(np.radians(turn)) + 1e-12
