@@ -32,6 +32,8 @@ the operational wind                                   (``r1_system_design``,
                                                        ``r1_geometry_systems``)
 R2's 7.64 m balloon from Table I geometry against      :mod:`.r2_geometry`
 Tables III, IV and the Fig. 15 tow tests               (``r2_geometry_comparison``)
+beyond R3: how many links a system needs — its         :mod:`.link_count`
+equilibrium and lowest modes against the link count    (``links_needed``)
 =====================================================  ==============================
 
 Nonlinear model
@@ -65,8 +67,8 @@ functions of :mod:`~tbal.tethered.equations`, :mod:`~tbal.tethered.equilibrium`
 and :mod:`~tbal.tethered.linear`, attached to :class:`TetheredBalloon` here,
 so that the system module imports none of the modules built on it.
 
-R1's systems and R2's balloon from their geometry are reached through their modules
-(``from tbal.tethered.r1_geometry import r1_geometry_systems``, ``from
+R1's systems and R2's balloon from their geometry and the link-count study are reached
+through their modules (``from tbal.tethered.link_count import links_needed``, ``from tbal.tethered.r1_geometry import r1_geometry_systems``, ``from
 tbal.tethered.r2_geometry import r2_geometry_comparison``): this package does not import
 them, so that R3's reproductions import neither R1's sizing nor R2's tables.
 

@@ -25,13 +25,41 @@ from ..sizing import system as r1_system
 from ..wind import TabulatedWind
 from .builder import BalloonDesign, BuiltBalloon, build
 
-__all__ = ["R1_LINK_LENGTH_FT", "r1_system_names", "r1_system_design", "r1_from_geometry",
+__all__ = ["R1_MIN_LINKS", "R1_LINK_TURN_DEG", "r1_link_count", "r1_system_names", "r1_system_design", "r1_from_geometry",
            "r1_geometry_systems"]
 
 
-#: longest tether link of the R1 systems by default, ft (a 27,500 ft tether needs 8 or more
-#: links for its lateral modes; three links at least).
-R1_LINK_LENGTH_FT: float = 2500.0
+#: fewest tether links of an R1 system by default.
+R1_MIN_LINKS: int = 8
+#: most turning of R1's operational cable per link by default, deg.
+R1_LINK_TURN_DEG: float = 1.5
+
+
+def r1_link_count(cable) -> int:
+    """Default link count of an R1 system: one link per 1.5° its cable turns, at least 8.
+
+    The tether's turning (the angle between its tangents at the balloon and at the anchor)
+    is R1's operational cable's (:func:`tbal.cable.solve`, R1 §V, App. I).  The rule is
+    chosen from the link-convergence study of the eight R1 systems
+    (:func:`tbal.tethered.link_count.links_needed` at R1's operational wind: the
+    equilibrium within 1 %, the lowest oscillatory mode of each motion within 1 % in
+    natural frequency and 0.01 in damping ratio, the lateral divergence within 1 %): a
+    sagging tether needs more links, and the count that study finds grows with the turning
+    (8 links for the least turning, about 24 for 37°), never with the tether's length alone.
+    The earlier rule, one link per 2,500 ft and at least 3, gave too few for every system.
+
+    Parameters
+    ----------
+    cable : CableSolution
+        The system's operational cable (its ``profile`` column ``phi_deg``, deg).
+
+    Returns
+    -------
+    int
+    """
+    phi = cable.profile["phi_deg"].to_numpy(float)
+    turn = float(abs(phi[-1] - phi[0]))
+    return max(R1_MIN_LINKS, int(np.ceil(turn / R1_LINK_TURN_DEG)))
 
 
 def r1_system_names() -> tuple[str, ...]:
@@ -83,7 +111,8 @@ def r1_system_design(case_name_or_system: str | SystemSummary, *, n_links: int |
         A system name (``"r1_bj_46k_nolaro"`` or ``"bj_46k_nolaro"``,
         :func:`r1_system_names`), or a designed system (e.g. an ``r1_system`` deck's).
     n_links : int, optional
-        Tether links; one per :data:`R1_LINK_LENGTH_FT` of tether (at least 3) by default.
+        Tether links; :func:`r1_link_count` of the operational cable by default (one per
+        :data:`R1_LINK_TURN_DEG` of its turning, at least :data:`R1_MIN_LINKS`).
     rate_damping_scale : float
         Factor on every rate derivative.
     fin_lift_method : str
@@ -110,7 +139,7 @@ def r1_system_design(case_name_or_system: str | SystemSummary, *, n_links: int |
     alts = np.unique(np.concatenate([np.linspace(0.0, min(1000.0, h), 21),
                                      np.linspace(min(1000.0, h), top, 200)]))
     wind = TabulatedWind(tuple(alts), tuple(float(v) for v in r1_wind.operational_wind_fps(alts)))
-    links = max(3, int(np.ceil(length / R1_LINK_LENGTH_FT))) if n_links is None else n_links
+    links = r1_link_count(summ.cable) if n_links is None else n_links
     est = "estimated"
     sources = (
         ("volume_ft3", kind, f"{what}: hull volume"),
