@@ -150,10 +150,11 @@ class LinkCount:
 def _roots(model, n_modes: int) -> tuple[np.ndarray, np.ndarray, float, float, float]:
     """The lowest oscillatory modes, largest real part and least-damped root of a model.
 
-    From the poles alone (as :meth:`~tbal.tethered.linear.LinearModel.modes` computes them,
-    without the mode shapes and labels, which cost more than the roots on a long chain).
+    From the roots alone, the eigenvalues of the first-order system matrix (python-control's
+    poles, which :meth:`~tbal.tethered.linear.LinearModel.modes` uses), without the mode
+    shapes and labels, which cost more than the roots on a long chain.
     """
-    p = np.asarray(model.poles(), complex)
+    p = np.linalg.eigvals(model.a_matrix).astype(complex)
     wn = np.abs(p)
     osc = p.imag > 1e-12 * np.maximum(wn, 1e-300)     # one root of each complex pair
     with np.errstate(invalid="ignore", divide="ignore"):

@@ -30,23 +30,23 @@ __all__ = ["R1_MIN_LINKS", "R1_LINK_TURN_DEG", "r1_link_count", "r1_system_names
 
 
 #: fewest tether links of an R1 system by default.
-R1_MIN_LINKS: int = 8
+R1_MIN_LINKS: int = 12
 #: most turning of R1's operational cable per link by default, deg.
 R1_LINK_TURN_DEG: float = 1.5
 
 
 def r1_link_count(cable) -> int:
-    """Default link count of an R1 system: one link per 1.5° its cable turns, at least 8.
+    """Default link count of an R1 system: one link per 1.5° its cable turns, at least 12.
 
     The tether's turning (the angle between its tangents at the balloon and at the anchor)
     is R1's operational cable's (:func:`tbal.cable.solve`, R1 §V, App. I).  The rule is
     chosen from the link-convergence study of the eight R1 systems
-    (:func:`tbal.tethered.link_count.links_needed` at R1's operational wind: the
-    equilibrium within 1 %, the lowest oscillatory mode of each motion within 1 % in
-    natural frequency and 0.01 in damping ratio, the lateral divergence within 1 %): a
-    sagging tether needs more links, and the count that study finds grows with the turning
-    (8 links for the least turning, about 24 for 37°), never with the tether's length alone.
-    The earlier rule, one link per 2,500 ft and at least 3, gave too few for every system.
+    (:func:`tbal.tethered.link_count.links_needed`: the equilibrium within 1 %, the lowest
+    oscillatory mode of each motion within 1 % in natural frequency and 0.01 in damping
+    ratio, the lateral divergence within 1 % of a 48-link chain's): at R1's operational wind
+    the count needed grows with the turning (8–12 links for 14–27°, 24 for 37°, 32 for 55°), not
+    with the tether's length; in calm air the systems need up to 12.  The earlier rule, one
+    link per 2,500 ft and at least 3, gave too few for every system.
 
     Parameters
     ----------

@@ -5,6 +5,8 @@
   sensitive input and the damping margins;
 * :func:`nlink_vs_xiv` — the N-link equilibrium at R1's operational wind against tbal's
   continuous-cable reproduction of R1 Table XIV and R1's printed values;
+* :func:`r1_link_counts`, :func:`link_count_summary`, :func:`link_count_curves` — how many tether links each system
+  needs for its roots and equilibrium to converge, against the link-count rule the maps use;
 * :func:`r3_band` — R3's balloon (its printed inputs) over damping scales, and where the run 3
   flight test falls on it;
 * :func:`reader_built` — a reader's design (sized by R1's rules or of a given volume).
@@ -20,6 +22,7 @@ import pandas as pd
 from ... import published, sizing
 from ...flighttest.oscillation import damping_ratio_from_amplitude_ratio
 from ...tethered.builder import BuiltBalloon, build
+from ...tethered.link_count import DEFAULT_LINK_COUNTS, LinkCount, links_needed
 from ...tethered.r1_geometry import r1_from_geometry, r1_system_design, r1_system_names
 from ...tethered.stability_band import (StabilityBand, damping_for_ratio, damping_margin,
                                         damping_sweep, stability_band)
@@ -27,7 +30,8 @@ from ...tethered.stability_map import StabilityMap, stability_map
 from ...units import KNOT_FPS
 
 __all__ = ["r1_built", "r1_maps", "map_summary", "band_winds", "r1_bands", "band_summary",
-           "nlink_vs_xiv", "r3_band", "reader_built"]
+           "nlink_vs_xiv", "REFERENCE_LINKS", "EARLIER_LINK_LENGTH_FT", "earlier_link_rule", "r1_link_counts",
+           "link_count_summary", "link_count_curves", "r3_band", "reader_built"]
 
 
 @lru_cache(maxsize=None)
@@ -170,6 +174,108 @@ def nlink_vs_xiv() -> pd.DataFrame:
     df["anchor tension, N-link vs cable (%)"] = 100 * (df["anchor tension, N-link (lb)"]
                                                       / df["anchor tension, cable (lb)"] - 1)
     return df
+
+
+#: link counts past the rule's for every R1 system, the finest one the reference.
+REFERENCE_LINKS: tuple[int, ...] = (48,)
+#: the link length of the rule the maps used before the link-count study, ft.
+EARLIER_LINK_LENGTH_FT: float = 2500.0
+
+
+def earlier_link_rule(tether_length_ft: float) -> int:
+    """The link count the maps used before the link-count study: one per 2,500 ft, at least 3.
+
+    Parameters
+    ----------
+    tether_length_ft : float
+        Tether length, ft.
+
+    Returns
+    -------
+    int
+    """
+    return max(3, int(np.ceil(tether_length_ft / EARLIER_LINK_LENGTH_FT)))
+
+
+@lru_cache(maxsize=None)
+def r1_link_counts() -> dict[str, dict[str, LinkCount | str]]:
+    """Each system's :func:`tbal.tethered.link_count.links_needed` at R1's operational wind
+    and in calm air (or the reason calm air has no equilibrium), over the default counts,
+    the rule's, the earlier rule's and :data:`REFERENCE_LINKS` (the finest the reference)."""
+    out = {}
+    for name, b in r1_built().items():
+        s = b.system
+        counts = tuple(sorted(set(DEFAULT_LINK_COUNTS) | set(REFERENCE_LINKS)
+                              | {s.n_links, earlier_link_rule(s.tether_length_ft)}))
+        row: dict[str, LinkCount | str] = {"operational": links_needed(s, 1.0, counts)}
+        try:
+            row["calm"] = links_needed(s, 0.0, counts)
+        except ValueError as err:
+            row["calm"] = str(err)
+        out[name] = row
+    return out
+
+
+def _at(r: LinkCount, n: int) -> int:
+    return r.counts.index(n)
+
+
+@lru_cache(maxsize=None)
+def link_count_summary() -> pd.DataFrame:
+    """Per system: tether length, the links its roots need at the operational wind and in calm
+    air, the rule's count and link length, whether the rule (at both winds) and the earlier rule
+    are within tolerance, and at both rules' counts the two map numbers at the operational wind: the
+    least longitudinal damping ratio and the lateral growth rate (:func:`r1_link_counts`).
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
+    rows = {}
+    for name, r in r1_link_counts().items():
+        s = r1_built()[name].system
+        op, calm = r["operational"], r["calm"]
+        old, new = _at(op, earlier_link_rule(s.tether_length_ft)), _at(op, s.n_links)
+        lon, lat = op.least_damped_ratio["longitudinal"], op.max_real_1_s["lateral"]
+        rows[name.removeprefix("r1_")] = {
+            "tether length (ft)": s.tether_length_ft,
+            "links needed, operational wind": op.links_needed,
+            "link length needed (ft)": s.tether_length_ft / op.links_needed,
+            "links needed, calm": calm.links_needed if isinstance(calm, LinkCount) else np.nan,
+            "links, rule": s.n_links, "link length, rule (ft)": s.tether_length_ft / s.n_links,
+            "rule within tolerance": bool(op.deviation[new] <= 1.0),
+            "rule within tolerance, calm": bool(calm.deviation[_at(calm, s.n_links)] <= 1.0)
+            if isinstance(calm, LinkCount) else None,
+            "links, earlier rule": op.counts[old],
+            "earlier rule within tolerance": bool(op.deviation[old] <= 1.0),
+            "least lon. ζ, earlier rule": lon[old], "least lon. ζ, rule": lon[new],
+            "lat. growth rate, earlier rule (1/s)": lat[old], "lat. growth rate, rule (1/s)": lat[new],
+            "finest count": op.counts[-1], "finest count converged": op.resolved}
+    return pd.DataFrame.from_dict(rows, orient="index")
+
+
+@lru_cache(maxsize=None)
+def link_count_curves() -> pd.DataFrame:
+    """Per system and link count at the operational wind: the change of the lowest mode's
+    natural frequency of each motion from the finest count's (%), and the largest
+    difference from it in units of tolerance (:func:`r1_link_counts`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``system``, ``n_links``, ``lon_change_pct``, ``lat_change_pct``,
+        ``deviation``.
+    """
+    parts = []
+    for name, r in r1_link_counts().items():
+        op = r["operational"]
+        w = {m: op.frequency_rad_s[m][:, 0] for m in ("longitudinal", "lateral")}
+        parts.append(pd.DataFrame({
+            "system": name.removeprefix("r1_"), "n_links": op.counts,
+            "lon_change_pct": 100 * np.abs(w["longitudinal"] / w["longitudinal"][-1] - 1),
+            "lat_change_pct": 100 * np.abs(w["lateral"] / w["lateral"][-1] - 1),
+            "deviation": op.deviation}))
+    return pd.concat(parts, ignore_index=True)
 
 
 @lru_cache(maxsize=None)
