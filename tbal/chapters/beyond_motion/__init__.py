@@ -5,7 +5,8 @@ part                  what it holds
 ====================  ============================================================
 ``findings``          the stability maps of R1's eight systems built from their
                       geometry, their bands over the estimated inputs, the N-link
-                      equilibrium against R1 Table XIV's cables, R3's balloon on
+                      equilibrium against R1 Table XIV's cables, the tether links
+                      each system needs against the link-count rule, R3's balloon on
                       its band of damping scales against the run 3 flight test,
                       and a reader's design (sized or given) with its map and band
 ====================  ============================================================
