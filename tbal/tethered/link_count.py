@@ -20,9 +20,9 @@ What is compared, per count:
 A stable motion's least-damped root is not compared, only recorded: it is the chain's highest
 link mode, whose frequency rises in proportion to N and whose damping ratio falls toward zero,
 so it has no limit.  The finest count is the reference (no extrapolation); how far it may still
-be from the continuous cable is shown by its change from the next finer-but-one count
-(:attr:`LinkCount.finest_change`): when that change exceeds the tolerances the link count found
-is only a lower bound (:attr:`LinkCount.resolved` is False).
+be from the continuous cable is shown by its difference from the count two places below it in
+the sequence (:attr:`LinkCount.finest_change`): when that difference exceeds the tolerances the
+link count found is only a lower bound (:attr:`LinkCount.resolved` is False).
 """
 
 from __future__ import annotations
@@ -38,8 +38,8 @@ from .equilibrium import equilibrium
 from .linear import lateral, longitudinal
 from .system import TetheredBalloon
 
-__all__ = ["DEFAULT_LINK_COUNTS", "MAX_LINK_COUNT", "MAX_MODES", "GROWING_1_S", "LinkCount", "links_needed",
-           "clear_link_count_cache"]
+__all__ = ["DEFAULT_LINK_COUNTS", "MAX_LINK_COUNT", "MAX_MODES", "GROWING_1_S", "LinkCount",
+           "links_needed", "clear_link_count_cache"]
 
 #: the link counts compared by default (the last is the reference).
 DEFAULT_LINK_COUNTS: tuple[int, ...] = (3, 4, 5, 6, 8, 10, 12, 16, 24, 32)
@@ -89,11 +89,12 @@ class LinkCount:
     links_needed : int
         The smallest count from which every count agrees with the reference.
     resolved : bool
-        Whether the reference agrees with the next-but-one count below it (then the
-        reference itself is converged to the tolerances); if not, ``links_needed`` is a
-        lower bound.
+        Whether the reference agrees with the count two places below it in :attr:`counts`
+        (then the reference itself is converged to the tolerances); if not,
+        ``links_needed`` is a lower bound.
     finest_change : float
-        That deviation of the reference from the next-but-one count, in units of tolerance.
+        That difference of the reference from the count two places below it, in units of
+        tolerance.
     frequency_rtol, damping_atol, equilibrium_rtol : float
         The tolerances: relative on natural frequencies and growth rates, absolute on damping
         ratios, relative on the tension and on C's position (as a fraction of the tether
@@ -126,12 +127,14 @@ class LinkCount:
         Returns
         -------
         pandas.DataFrame
-            Index ``n_links``; columns ``link_length_ft``, ``altitude_ft``, ``downwind_ft``, ``top_tension_lb``, per motion ``<m> k wn``
-            (rad/s) and ``<m> k zeta`` for the k-th lowest oscillatory mode, ``<m> max real``
-            (1/s), ``<m> least-damped wn`` and ``<m> least-damped zeta`` (``m`` = ``lon`` or
+            Index ``n_links``; columns ``link_length_ft``, ``altitude_ft``, ``downwind_ft``,
+            ``top_tension_lb`` (ft, ft, ft, lb), per motion ``<m> k wn`` (rad/s) and
+            ``<m> k zeta`` for the k-th lowest oscillatory mode, ``<m> max real`` (1/s),
+            ``<m> least-damped wn`` and ``<m> least-damped zeta`` (``m`` = ``lon`` or
             ``lat``), and ``deviation`` (in units of tolerance).
         """
-        d: dict[str, np.ndarray] = {"link_length_ft": self.tether_length_ft / np.asarray(self.counts),
+        d: dict[str, np.ndarray] = {"link_length_ft": self.tether_length_ft
+                                    / np.asarray(self.counts, float),
                                     "altitude_ft": self.altitude_ft,
                                     "downwind_ft": self.downwind_ft,
                                     "top_tension_lb": self.top_tension_lb}
@@ -209,7 +212,8 @@ def _cached(system: TetheredBalloon, wind_factor: float, counts: tuple[int, ...]
                 raise ValueError(f"system: the {motion} mass matrix with {n} links is singular "
                                  "(a weightless tether has massless links: give "
                                  "tether_weight_lb_per_ft > 0 lb/ft)") from None
-            wn[motion][i], zeta[motion][i], top[motion][i], ld_wn[motion][i], ld_z[motion][i] = roots
+            (wn[motion][i], zeta[motion][i], top[motion][i], ld_wn[motion][i],
+             ld_z[motion][i]) = roots
     length = float(system.tether_length_ft)
     args = (eq, length, wn, zeta, top, frtol, zatol, ertol)
     dev = np.array([_deviation(i, k - 1, *args) for i in range(k)])
@@ -242,10 +246,10 @@ def links_needed(system: TetheredBalloon, wind_factor: float = 1.0,
     For each count the system (its ``n_links`` replaced) is solved for its static
     equilibrium in its wind profile times ``wind_factor`` and linearized there; a count
     agrees when C's altitude and downwind distance are within ``equilibrium_rtol`` times the
-    tether length of the finest count's, the tension at C within ``equilibrium_rtol``, the natural frequencies of each motion's
-    ``n_modes`` lowest oscillatory modes within ``frequency_rtol``, their damping ratios
-    within ``damping_atol``, and, for a motion unstable at the finest count, its largest real
-    part within ``frequency_rtol``.  The count returned is the smallest from which every
+    tether length of the finest count's, the tension at C within ``equilibrium_rtol``, the
+    natural frequencies of each motion's ``n_modes`` lowest oscillatory modes within
+    ``frequency_rtol``, their damping ratios within ``damping_atol``, and, for a motion
+    unstable at the finest count, its largest real part within ``frequency_rtol``.  The count returned is the smallest from which every
     count agrees.  Memoized per (frozen) input.
 
     Parameters
@@ -279,12 +283,14 @@ def links_needed(system: TetheredBalloon, wind_factor: float = 1.0,
         linear model's mass matrix is singular (a weightless tether).
     """
     if not isinstance(system, TetheredBalloon):
-        raise ValueError(f"system must be a tbal.tethered.TetheredBalloon, got {type(system).__name__}")
+        raise ValueError("system must be a tbal.tethered.TetheredBalloon, got "
+                         f"{type(system).__name__}")
     f = float(check_array(wind_factor, "wind_factor", 0.0, np.inf))
     c = tuple(counts) if isinstance(counts, (tuple, list)) else None
-    if (c is None or len(c) < 3 or not all(isinstance(n, (int, np.integer)) and not isinstance(n, bool)
-                                           for n in c)
-            or not all(1 <= n <= MAX_LINK_COUNT for n in c) or np.any(np.diff(c) <= 0)):
+    integers = c is not None and all(isinstance(n, (int, np.integer)) and not isinstance(n, bool)
+                                     for n in c)
+    if (not integers or len(c) < 3 or not all(1 <= n <= MAX_LINK_COUNT for n in c)
+            or np.any(np.diff(c) <= 0)):
         raise ValueError(f"counts must be at least three strictly increasing integers in "
                          f"[1, {MAX_LINK_COUNT}] links, got {counts!r}")
     if not isinstance(n_modes, (int, np.integer)) or isinstance(n_modes, bool) \

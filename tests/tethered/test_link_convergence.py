@@ -13,7 +13,8 @@ from numpy.testing import assert_allclose
 
 from tbal.tethered import flight_test_system
 from tbal.tethered.link_count import MAX_LINK_COUNT, LinkCount, links_needed
-from tbal.tethered.r1_geometry import R1_LINK_TURN_DEG, R1_MIN_LINKS, r1_from_geometry, r1_link_count
+from tbal.tethered.r1_geometry import (R1_LINK_TURN_DEG, R1_MIN_LINKS, r1_from_geometry,
+                                       r1_link_count)
 
 
 @pytest.fixture(scope="module")
@@ -111,7 +112,8 @@ def test_r1_link_count_rule(turn_deg, links):
     class Cable:
         profile = pd.DataFrame({"phi_deg": [165.0, 150.0, 165.0 - turn_deg]})
 
-    assert r1_link_count(Cable()) == links == max(R1_MIN_LINKS, int(np.ceil(turn_deg / R1_LINK_TURN_DEG)))
+    rule = max(R1_MIN_LINKS, int(np.ceil(turn_deg / R1_LINK_TURN_DEG)))
+    assert r1_link_count(Cable()) == links == rule
 
 
 @pytest.mark.parametrize("kwargs, match", [

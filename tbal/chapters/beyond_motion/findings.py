@@ -5,8 +5,9 @@
   sensitive input and the damping margins;
 * :func:`nlink_vs_xiv` — the N-link equilibrium at R1's operational wind against tbal's
   continuous-cable reproduction of R1 Table XIV and R1's printed values;
-* :func:`r1_link_counts`, :func:`link_count_summary`, :func:`link_count_curves` — how many tether links each system
-  needs for its roots and equilibrium to converge, against the link-count rule the maps use;
+* :func:`r1_link_counts`, :func:`link_count_summary`, :func:`link_count_curves` — how many
+  tether links each system needs for its roots and equilibrium to converge, against the
+  link-count rule the maps use;
 * :func:`r3_band` — R3's balloon (its printed inputs) over damping scales, and where the run 3
   flight test falls on it;
 * :func:`reader_built` — a reader's design (sized by R1's rules or of a given volume).
@@ -30,8 +31,8 @@ from ...tethered.stability_map import StabilityMap, stability_map
 from ...units import KNOT_FPS
 
 __all__ = ["r1_built", "r1_maps", "map_summary", "band_winds", "r1_bands", "band_summary",
-           "nlink_vs_xiv", "REFERENCE_LINKS", "EARLIER_LINK_LENGTH_FT", "earlier_link_rule", "r1_link_counts",
-           "link_count_summary", "link_count_curves", "r3_band", "reader_built"]
+           "nlink_vs_xiv", "REFERENCE_LINKS", "EARLIER_LINK_LENGTH_FT", "earlier_link_rule",
+           "r1_link_counts", "link_count_summary", "link_count_curves", "r3_band", "reader_built"]
 
 
 @lru_cache(maxsize=None)
@@ -249,7 +250,8 @@ def link_count_summary() -> pd.DataFrame:
             "links, earlier rule": op.counts[old],
             "earlier rule within tolerance": bool(op.deviation[old] <= 1.0),
             "least lon. ζ, earlier rule": lon[old], "least lon. ζ, rule": lon[new],
-            "lat. growth rate, earlier rule (1/s)": lat[old], "lat. growth rate, rule (1/s)": lat[new],
+            "lat. growth rate, earlier rule (1/s)": lat[old],
+            "lat. growth rate, rule (1/s)": lat[new],
             "finest count": op.counts[-1], "finest count converged": op.resolved}
     return pd.DataFrame.from_dict(rows, orient="index")
 
