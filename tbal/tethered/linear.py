@@ -7,6 +7,12 @@ The linear models are the Jacobians of the nonlinear 3-D model
     ALPHA q̈ + BETA q̇ + GAMMA q = Q_ext,
     ALPHA = M(q₀),  BETA = −∂Q/∂q̇,  GAMMA = −∂Q/∂q   (central differences)
 
+BETA is extrapolated from steps h and h/2 (2 D(h/2) − D(h)): a drag quadratic in the
+relative velocity, |v| v, has a zero derivative at v = 0 (calm air), where a plain central
+difference returns h times its coefficient, a spurious damping (and, through its asymmetric
+coupling, growth of about 1e-4 of the natural frequency); the extrapolation cancels that term
+exactly and keeps second-order accuracy where the loads are smooth.
+
 split into R3's longitudinal (θ, γ₁..γ_N) and lateral (ψ, φ, σ₁..σ_N) blocks
 (at the symmetric equilibrium the cross blocks vanish).  Roots, natural
 frequencies and damping ratios come from python-control; modes are labelled
@@ -23,7 +29,7 @@ import pandas as pd
 
 from .equations import coordinate_names, evaluate, index, mass_matrix
 from .equilibrium import Equilibrium, equilibrium
-from .modes import label_mode, lateral_lead_deg, nearest_mode
+from .modes import label_mode, lateral_lead_deg, nearest_mode, time_to_half
 from .system import TetheredBalloon
 
 __all__ = ["LinearModel", "linearize", "longitudinal", "lateral", "lateral_lag_deg",
@@ -138,13 +144,15 @@ class LinearModel:
             One row per root (sorted by natural frequency, the root with
             positive imaginary part first): ``real``, ``imag`` (1/s),
             ``natural_frequency``, ``damped_frequency`` (rad/s),
-            ``damping_ratio``, ``time_to_half`` (s; negative = time to double),
+            ``damping_ratio`` (NaN for a root at zero), ``time_to_half`` (s; negative =
+            time to double; NaN for a neutral root, :func:`tbal.tethered.modes.is_neutral`),
             ``label``, and ``<coord>_magnitude``, ``<coord>_phase_deg`` per coordinate.
         """
         if "modes" in self._cache:
             return self._cache["modes"].copy()
         ss = self.state_space
-        wn, zeta, poles = control.damp(ss, doprint=False)
+        with np.errstate(invalid="ignore"):  # a root at zero has no damping ratio: NaN
+            wn, zeta, poles = control.damp(ss, doprint=False)
         vals, vecs = np.linalg.eig(self.a_matrix)
         n = self.n
         # pair each python-control pole with its eigenvector
@@ -155,9 +163,7 @@ class LinearModel:
         is_real = np.abs(poles.imag) <= 1e-12 * np.maximum(np.abs(poles), 1e-300)
         ref = v[:, :1]
         shape = np.where(np.abs(ref) > 0, v / np.where(np.abs(ref) > 0, ref, 1.0), v)
-        sigma = -poles.real
-        with np.errstate(divide="ignore"):
-            t_half = np.where(sigma != 0, np.log(2.0) / sigma, np.inf)
+        t_half = time_to_half(poles.real, wn)
         imag = np.where(is_real, 0.0, poles.imag)
         cols: dict[str, object] = {
             "real": poles.real, "imag": imag, "natural_frequency": wn,
@@ -202,6 +208,9 @@ def linearize(system: TetheredBalloon, q0: np.ndarray | None = None,
               trim: dict | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Linearization M(q₀), −∂Q/∂q̇, −∂Q/∂q of the 3-D model by central differences.
 
+    The velocity derivatives are extrapolated from two steps (module docstring), so
+    calm air linearizes to zero drag damping.
+
     Parameters
     ----------
     system : TetheredBalloon
@@ -228,12 +237,15 @@ def linearize(system: TetheredBalloon, q0: np.ndarray | None = None,
     datum = system.ground_altitude_ft if datum_ft is None else float(datum_ft)
     eye = np.zeros((m, n))
     eye[np.arange(m), idx] = _H
-    qs = np.concatenate([q0 + eye, q0 - eye, np.tile(q0, (2 * m + 1, 1))])
-    qds = np.concatenate([np.zeros((2 * m, n)), eye, -eye, np.zeros((1, n))])
+    zeros = np.zeros((2 * m, n))
+    qs = np.concatenate([q0 + eye, q0 - eye, np.tile(q0, (4 * m + 1, 1))])
+    qds = np.concatenate([zeros, eye, -eye, eye / 2, -eye / 2, np.zeros((1, n))])
     loads = evaluate(system, qs, qds, datum_ft=datum)
     f = loads.generalized_forces[:, idx]
     gamma = -(f[:m] - f[m:2 * m]).T / (2 * _H)
-    beta = -(f[2 * m:3 * m] - f[3 * m:4 * m]).T / (2 * _H)
+    beta_h = -(f[2 * m:3 * m] - f[3 * m:4 * m]).T / (2 * _H)
+    beta_h2 = -(f[4 * m:5 * m] - f[5 * m:6 * m]).T / _H
+    beta = 2 * beta_h2 - beta_h  # cancels the O(h) term of |v| v at v = 0 (module docstring)
     alpha = mass_matrix(system, q0)[np.ix_(idx, idx)]
     if trim is not None:
         trim["qbar"] = float(loads.dynamic_pressure_psf[-1])

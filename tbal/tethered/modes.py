@@ -3,7 +3,9 @@
 :func:`label_mode` names a mode from its shape (tether pendulum, higher tether
 modes, balloon pitch/yaw/roll and their phase), :func:`nearest_mode` finds a
 root in a modes table and :func:`lateral_lead_deg` gives the phase of C's
-lateral displacement relative to the yaw in a mode shape.
+lateral displacement relative to the yaw in a mode shape.  :func:`is_neutral` and
+:func:`time_to_half` say which roots neither decay nor grow (to a stated tolerance) and
+how long the others take to halve (or double) their amplitude.
 """
 
 from __future__ import annotations
@@ -13,7 +15,56 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-__all__ = ["label_mode", "nearest_mode", "lateral_lead_deg"]
+__all__ = ["label_mode", "nearest_mode", "lateral_lead_deg", "NEUTRAL_ABS_1_S", "NEUTRAL_REL",
+           "is_neutral", "time_to_half"]
+
+#: a root whose real part is at most this in magnitude (1/s) is neutral ...
+NEUTRAL_ABS_1_S: float = 1e-9
+#: ... or at most this fraction of its natural frequency (|damping ratio| <= 1e-6: the
+#: amplitude changes by less than 1 % in 1,600 cycles); numerical noise of the roots is
+#: far below both (about 1e-16 of the largest root).
+NEUTRAL_REL: float = 1e-6
+
+
+def is_neutral(real, natural_frequency):
+    """Whether roots are neutral: |Re s| <= max(:data:`NEUTRAL_ABS_1_S`, :data:`NEUTRAL_REL` |s|).
+
+    Parameters
+    ----------
+    real : array_like
+        Real parts of the roots, 1/s.
+    natural_frequency : array_like
+        Their natural frequencies |s|, rad/s.
+
+    Returns
+    -------
+    ndarray of bool
+    """
+    real = np.asarray(real, dtype=float)
+    wn = np.abs(np.asarray(natural_frequency, dtype=float))
+    return np.abs(real) <= np.maximum(NEUTRAL_ABS_1_S, NEUTRAL_REL * wn)
+
+
+def time_to_half(real, natural_frequency):
+    """Time to half amplitude ln 2 / (−Re s) of roots; NaN for a neutral root.
+
+    Parameters
+    ----------
+    real : array_like
+        Real parts of the roots, 1/s.
+    natural_frequency : array_like
+        Their natural frequencies |s|, rad/s.
+
+    Returns
+    -------
+    ndarray
+        Seconds; negative for a growing root (the time to double), NaN where
+        :func:`is_neutral` (the amplitude neither halves nor doubles).
+    """
+    real = np.asarray(real, dtype=float)
+    neutral = is_neutral(real, natural_frequency)
+    sigma = np.where(neutral, 1.0, -real)
+    return np.where(neutral, np.nan, np.log(2.0) / sigma)
 
 
 @lru_cache(maxsize=64)
