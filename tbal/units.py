@@ -257,12 +257,48 @@ def parse_quantity(value: Any, unit: str, name: str = "value") -> float:
             try:
                 out = convert(number, given, unit)
             except ValueError as exc:
-                raise ValueError(
-                    f"{name}: wrong unit {given!r}; expected {unit or 'a pure number'} "
-                    f"or a unit of the same kind ({exc})"
-                ) from None
+                raise ValueError(_wrong_unit(name, number, given, unit, exc)) from None
     else:
         raise ValueError(f"{name} must be a number in {unit or 'no unit'}, got {value!r}")
     if not math.isfinite(out):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return out
+
+
+#: names of the kinds of quantity, for messages: dimension -> "a length".
+_KINDS: dict[tuple[int, ...], str] = {
+    _L: "a length", _M: "a mass", _T: "a time", _FORCE: "a force", _PRESSURE: "a pressure",
+    _SPEED: "a speed", _NONE: "a pure number (or an angle)", _K: "a temperature",
+    _N: "an amount of substance", (0, 2, 0, 0, 0): "an area", (0, 3, 0, 0, 0): "a volume",
+    (1, -3, 0, 0, 0): "a density", (1, 2, 0, 0, 0): "a moment of inertia",
+    (1, 2, -2, 0, 0): "a moment", (0, 1, -2, 0, 0): "an acceleration",
+    (0, 0, -1, 0, 0): "a rate", (1, 0, -2, 0, 0): "a stiffness (force per length)",
+}
+
+
+def _kind(unit: str) -> str | None:
+    try:
+        return _KINDS.get(unit_factor(unit)[1])
+    except ValueError:
+        return None
+
+
+def _wrong_unit(name: str, number: float, given: str, unit: str, exc: Exception) -> str:
+    """The message of a value whose unit is unreadable or of another kind than the field's."""
+    want, got = _kind(unit), _kind(given)
+    if got is None or want is None:
+        return (f"{name}: wrong unit {given!r}; expected {unit or 'a pure number'} "
+                f"or a unit of the same kind ({exc})")
+    field = f"{want} in {unit}" + (" (lbf)" if unit.strip().lower() == "lb" else "")
+    text = f"{name}: wrong unit {given!r}: {given} is {got}; the field is {field}"
+    f_given, d_given = unit_factor(given)
+    f_want, d_want = unit_factor(unit)
+    if d_given == _M and d_want == _FORCE:
+        weight = number * f_given * G0_MS2 / f_want
+        text += (f"; a mass of {number:g} {given} weighs {weight:.6g} {unit} at standard "
+                 f'gravity: give "{weight:.6g} {unit}"')
+    elif d_given == _FORCE and d_want == _M:
+        mass = number * f_given / G0_MS2 / f_want
+        text += (f"; a weight of {number:g} {given} is a mass of {mass:.6g} {unit} at "
+                 f'standard gravity: give "{mass:.6g} {unit}"')
+    return text

@@ -220,11 +220,7 @@ def loads(text: str, path: str = "<string>") -> Case:
     ValueError
         For invalid TOML or an invalid deck (see :func:`parse`).
     """
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"{path}: not valid TOML: {exc}") from None
-    return parse(data, path)
+    return parse(_read_toml(text, path), path)
 
 
 def bundled() -> tuple[str, ...]:
@@ -264,6 +260,17 @@ def bundled_path(name: str) -> Path:
     return Path(str(resources.files("tbal") / "data" / "cases" / f"{name}.toml"))
 
 
+def _read_toml(text: str, path: str) -> dict[str, Any]:
+    """Parse TOML text; invalid or too deeply nested text is a ``ValueError`` naming ``path``."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{path}: not valid TOML: {exc}") from None
+    except RecursionError:
+        raise ValueError(f"{path}: not a deck: arrays or tables nested too deeply to read "
+                         "(a deck's values are numbers, strings or flat lists)") from None
+
+
 def _toml_value(text: Any) -> Any:
     if not isinstance(text, str):
         return text
@@ -271,6 +278,9 @@ def _toml_value(text: Any) -> Any:
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:
         return text
+    except RecursionError:
+        raise ValueError(f"the value {text[:20]}... is nested too deeply to read (a deck's "
+                         "values are numbers, strings or flat lists)") from None
 
 
 def apply_overrides(data: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, Any]:
@@ -303,7 +313,10 @@ def apply_overrides(data: Mapping[str, Any], overrides: Mapping[str, Any]) -> di
         out.setdefault(section, {})
         if not isinstance(out[section], dict):
             raise ValueError(f"override {key!r}: [{section}] is not a table")
-        out[section][name] = _toml_value(value)
+        try:
+            out[section][name] = _toml_value(value)
+        except ValueError as exc:
+            raise ValueError(f"{key}: {exc}") from None
     return out
 
 
@@ -345,8 +358,4 @@ def load(source: str | Path, overrides: Mapping[str, Any] | None = None) -> Case
         ) from None
     if not overrides:
         return loads(text, str(path))
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"{path}: not valid TOML: {exc}") from None
-    return parse(apply_overrides(data, overrides), str(path))
+    return parse(apply_overrides(_read_toml(text, str(path)), overrides), str(path))

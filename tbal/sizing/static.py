@@ -212,9 +212,10 @@ def minimum_static_volume(
     amgal_shortfall : float
         As :func:`system`.
     tether_strength_lb : float, optional
-        Hold the tether fixed at the Amgal size of this strength (lb) instead
-        of sizing it from the survival tension (R1 §VI: "the minimum size
-        possible with a 1/4-inch rope").
+        Hold the tether fixed at this breaking strength (lb) instead of sizing
+        it from the survival tension (R1 §VI: "the minimum size possible with
+        a 1/4-inch rope"): a tether of ``tether_kind``, NOLARO from R1 Table IX
+        (outside it, its construction relations) or the Amgal size of this strength.
 
     Returns
     -------
