@@ -12,6 +12,7 @@ import math
 import sys
 from typing import IO, TYPE_CHECKING, Sequence
 
+from .flags import refuse
 from .options import MAX_POINTS, add_command, check_flag, check_points
 from .output import emit, emit_sections
 
@@ -19,7 +20,8 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
     import numpy as np
     import pandas as pd
 
-__all__ = ["add_commands", "add_atmosphere", "add_scorecard", "add_cases", "atmosphere_table"]
+__all__ = ["add_commands", "add_atmosphere", "add_scorecard", "add_cases", "atmosphere_table",
+           "deck_frame"]
 
 
 # ----------------------------------------------------------------------------- cases
@@ -31,7 +33,10 @@ def _cmd_cases(args: argparse.Namespace, out: IO[str]) -> int:
     from ..decks import loading as cases
 
     if args.name:
-        out.write(cases.bundled_path(args.name).read_text(encoding="utf-8"))
+        if args.format == "table":  # the deck itself, to copy and edit
+            out.write(cases.bundled_path(args.name).read_text(encoding="utf-8"))
+            return 0
+        emit(deck_frame(cases.load(args.name)), args.format, out)
         return 0
     rows = []
     for name in cases.bundled():
@@ -39,6 +44,34 @@ def _cmd_cases(args: argparse.Namespace, out: IO[str]) -> int:
         rows.append((name, c.kind, c.source, c.description))
     emit(pd.DataFrame(rows, columns=["case", "kind", "source", "description"]), args.format, out)
     return 0
+
+
+def deck_frame(case) -> pd.DataFrame:
+    """A deck as rows: its ``[case]`` fields, then every input in its documented unit.
+
+    Parameters
+    ----------
+    case : tbal.decks.loading.Case
+        A validated deck.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``section, field, value, unit`` (numbers as numbers, a list of
+        numbers as a list).
+    """
+    import pandas as pd
+
+    head = pd.DataFrame([("case", k, getattr(case, k), "")
+                         for k in ("kind", "name", "source", "description")],
+                        columns=["section", "field", "value", "unit"])
+    body = case.to_frame()
+    raw = [*head["value"], *(case.values[sec][name] for sec, name in zip(body["section"],
+                                                                       body["field"]))]
+    values = [list(v) if isinstance(v, tuple) else v for v in raw]
+    out = pd.concat([head, body], ignore_index=True)
+    out["value"] = pd.Series(values, dtype=object)  # integers stay integers
+    return out
 
 
 def add_cases(sub: argparse._SubParsersAction) -> None:
@@ -57,7 +90,8 @@ def add_cases(sub: argparse._SubParsersAction) -> None:
         "tbal cases r4_lacate > my_balloon.toml    # then edit it and use --case my_balloon.toml",
         _cmd_cases,
     )
-    p.add_argument("name", nargs="?", help="a bundled deck to print")
+    p.add_argument("name", nargs="?", help="a bundled deck to print: its TOML (table "
+                   "format), or its fields in their units (csv, json)")
 
 
 # ----------------------------------------------------------------------------- atmosphere
@@ -126,6 +160,9 @@ def atmosphere_table(altitudes_ft: Sequence[float], purity: float = 1.0) -> pd.D
 
 
 def _cmd_atmosphere(args: argparse.Namespace, out: IO[str]) -> int:
+    if args.altitude_ft:
+        refuse(args, ["from_ft", "to_ft", "step_ft"], "--altitude-ft (which lists the "
+               "altitudes; the sweep flags make a sweep instead)")
     check_flag(args.purity, "--purity", 0.0, 1.0, lo_open=True)
     emit(atmosphere_table(_altitudes(args), args.purity), args.format, out)
     return 0
@@ -170,6 +207,8 @@ def _cmd_scorecard(args: argparse.Namespace, out: IO[str]) -> int:
     from .. import scorecard
 
     if args.update_baseline:
+        refuse(args, ["outside", "explanations", "summary_only", "check", "format"],
+               "--update-baseline (it rewrites the baseline and prints no table)")
         if args.table is not None:
             print("tbal scorecard: --update-baseline rewrites whole reports; drop --table",
                   file=sys.stderr)
@@ -177,6 +216,9 @@ def _cmd_scorecard(args: argparse.Namespace, out: IO[str]) -> int:
         for path in scorecard.write_baseline(args.report):
             print(f"tbal scorecard: wrote {path}", file=sys.stderr)
         return 0
+    if args.summary_only:
+        refuse(args, ["outside", "explanations"], "--summary-only (which prints only the "
+               "counts, over every row)")
     card = scorecard.scorecard(args.report, args.table)
     counts = scorecard.summary(card)
     shown = card if not args.outside else scorecard.outside_agreement(card)

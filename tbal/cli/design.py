@@ -11,6 +11,7 @@ import argparse
 import sys
 from typing import IO, TYPE_CHECKING, Any, Sequence
 
+from .flags import refuse
 from .options import add_case_options, add_command, case_from_args
 from .output import emit, emit_sections
 
@@ -276,6 +277,7 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
     -------
     dict
         ``tether, top_altitude_ft, lift_lb, drag_lb`` (lb, ft); with ``--case``
+        (or the system flags, ``--shape`` ... as ``tbal system`` takes them)
         also ``kind`` and ``extrapolation``.  The deck's balloon loads are
         computed at the wind scaled by ``--wind-scale`` (lift and drag at the
         new dynamic pressure and trim).
@@ -290,7 +292,8 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
     from ..cable import tethers
 
     found: dict = {}
-    if args.case:
+    if args.case or any(getattr(args, attr, None) is not None for attr in _flags()):
+        # the balloon system from a deck, or from the system flags as 'tbal system' takes them
         case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
         summary = sizing.system(**case.section("system"), solve_cable=False)
         scale = float(getattr(args, "wind_scale", 1.0))
@@ -335,6 +338,16 @@ def cable_inputs(args: argparse.Namespace) -> dict[str, Any]:
     return found
 
 
+def _cable_summary(rows: Sequence[tuple[str, object, str, str]], fmt: str) -> pd.DataFrame:
+    """``item, value, unit`` of ``tbal cable``: numbers as numbers (text in a table, by ``spec``)."""
+    import pandas as pd
+
+    if fmt == "table":
+        rows = [(item, format(v, spec) if spec else str(v), unit, spec)
+                for item, v, unit, spec in rows]
+    return pd.DataFrame([r[:3] for r in rows], columns=["item", "value", "unit"])
+
+
 def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
     import pandas as pd
 
@@ -348,6 +361,9 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
         raise ValueError(
             "--wind-scale also scales the balloon's aerodynamic loads, which --lift-lb/--drag-lb "
             "fix: give the loads at the scaled wind, or use --case so they are recomputed")
+    if args.breaking_strength_lb is None:
+        refuse(args, ["tether"], "the system's sized tether (it is the construction of a "
+               "tether given by --breaking-strength-lb)")
     inputs = cable_inputs(args)
     profile = wind.survival_wind_fps if args.wind == "survival" else wind.operational_wind_fps
     kind = args.tether if args.breaking_strength_lb is not None else inputs.get("kind", args.tether)
@@ -373,34 +389,38 @@ def _cmd_cable(args: argparse.Namespace, out: IO[str]) -> int:
                               "by --altitude-ft)", 1)
         raise ValueError(msg) from None
     t = inputs["tether"]
-    rows = [
-        ("tether", t.name, ""),
-        ("tether diameter", f"{12 * t.diameter_ft:.4g}", "in"),
-        ("tether weight", f"{1000 * t.weight_lb_per_ft:.4g}", "lb/1000 ft"),
-        ("breaking strength", f"{t.breaking_strength_lb:.6g}", "lb"),
-        ("safety factor", f"{sf:g}", ""),
-        ("allowed tension", f"{sol.allowed_tension_lb:.6g}", "lb"),
-        ("balloon altitude", f"{top:.6g}", "ft"),
-        ("top lift L_N", f"{inputs['lift_lb']:.6g}", "lb"),
-        ("top drag D", f"{inputs['drag_lb']:.6g}", "lb"),
-        ("wind", f"{args.wind} x {scale:g}", ""),
-        ("cable length", f"{sol.length_ft:.6g}", "ft"),
-        ("downwind excursion", f"{sol.downwind_ft:.6g}", "ft"),
-        ("bottom angle from vertical", f"{sol.bottom_angle_deg:.4g}", "deg"),
-        ("top tension", f"{sol.top_tension_lb:.6g}", "lb"),
-        ("bottom tension", f"{sol.bottom_tension_lb:.6g}", "lb"),
-        ("cable weight", f"{sol.tether_weight_lb:.6g}", "lb"),
-        ("reached the ground", str(sol.reached_ground), ""),
-    ]
-    if sol.horizontal_at_ft is not None:
-        rows.append(("turns horizontal at", f"{sol.horizontal_at_ft:.6g}", "ft"))
-    rows.append(("feasible", str(sol.feasible), ""))
-    rows += [("issue", r, "") for r in sol.reasons]
     notes = tuple(inputs.get("extrapolation", ()))
-    rows += [("extrapolation", n, "") for n in notes]
-    summary = pd.DataFrame(rows, columns=["item", "value", "unit"])
-    if args.profile:
-        emit_sections({"cable": summary, "profile": sol.to_frame()}, args.format, out)
+    summary = _cable_summary([
+        ("tether", t.name, "", ""),
+        ("tether diameter", 12 * t.diameter_ft, "in", ".4g"),
+        ("tether weight", 1000 * t.weight_lb_per_ft, "lb/1000 ft", ".4g"),
+        ("breaking strength", t.breaking_strength_lb, "lb", ".6g"),
+        ("safety factor", sf, "", "g"),
+        ("allowed tension", sol.allowed_tension_lb, "lb", ".6g"),
+        ("balloon altitude", top, "ft", ".6g"),
+        ("top lift L_N", float(inputs["lift_lb"]), "lb", ".6g"),
+        ("top drag D", float(inputs["drag_lb"]), "lb", ".6g"),
+        ("wind", args.wind, "", ""),
+        ("wind scale", scale, "", "g"),
+        ("cable length", sol.length_ft, "ft", ".6g"),
+        ("downwind excursion", sol.downwind_ft, "ft", ".6g"),
+        ("bottom angle from vertical", sol.bottom_angle_deg, "deg", ".4g"),
+        ("top tension", sol.top_tension_lb, "lb", ".6g"),
+        ("bottom tension", sol.bottom_tension_lb, "lb", ".6g"),
+        ("cable weight", sol.tether_weight_lb, "lb", ".6g"),
+        ("reached the ground", bool(sol.reached_ground), "", ""),
+        *([("turns horizontal at", sol.horizontal_at_ft, "ft", ".6g")]
+          if sol.horizontal_at_ft is not None else []),
+        ("feasible", bool(sol.feasible), "", ""),
+        *[("issue", r, "", "") for r in sol.reasons],
+        *[("extrapolation", n, "", "") for n in notes],
+    ], args.format)
+    if args.format == "json" or args.profile:
+        # JSON is always {"cable": [...]} (and "profile" with --profile): one shape
+        sections = {"cable": summary}
+        if args.profile:
+            sections["profile"] = sol.to_frame()
+        emit_sections(sections, args.format, out)
     else:
         emit(summary, args.format, out)
     return report_checks("cable", sol.reasons, notes, args.strict)
@@ -490,7 +510,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                    help="required free lift over the weight lifted, in [0, 0.5)")
     p.add_argument("--amgal-shortfall", type=float, help="as for 'tbal system'")
     p.add_argument("--tether-strength-lb", type=float,
-                   help="hold the tether at the Amgal size of this strength, lb")
+                   help="hold the tether at this breaking strength instead of sizing it from "
+                   "the survival tension, lb: a tether of --tether-kind (NOLARO from R1 Table "
+                   "IX or, outside it, its construction relations; or the Amgal size of this "
+                   "strength)")
     p.add_argument("--dynamics", action="store_true",
                    help="add the sized system's stability verdicts at its operational and "
                    "survival winds (built from its geometry: estimated inputs)")

@@ -16,6 +16,7 @@ import argparse
 import sys
 from typing import IO, TYPE_CHECKING, Sequence
 
+from .flags import refuse
 from .options import add_case_options, add_command, case_from_args, warn_unused
 from .output import emit
 
@@ -25,7 +26,7 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
     from ..decks.loading import Case
 
 __all__ = ["R3_UNITS", "R4_MODAL_UNUSED", "BUILT_KINDS", "add_commands", "built_balloon",
-           "modes_frame"]
+           "modes_frame", "static_notes"]
 
 #: deck kinds whose balloon is built from its geometry (:func:`tbal.tethered.build`).
 BUILT_KINDS = ("tethered_balloon", "r1_system", "r2_balloon")
@@ -138,11 +139,45 @@ def _notes(case: Case, built) -> None:
               "inertias are estimated from R2 Table I geometry", file=sys.stderr)
 
 
+def static_notes(system, planes: Sequence[int]) -> list[str]:
+    """What an R4 system's planes lose to coordinates without inertia, one line per plane.
+
+    Parameters
+    ----------
+    system : tbal.highalt.LinkedBalloonSystem
+    planes : sequence of int
+
+    Returns
+    -------
+    list of str
+        E.g. ``"plane 3 has 2 modes for its 4 coordinates: theta3_2, theta3_3 have no
+        inertia and follow the others statically (no mode of their own)"``.
+    """
+    notes = []
+    for plane in planes:
+        res = system.modes(plane)
+        if res.static:
+            verb = "has" if len(res.static) == 1 else "have"
+            notes.append(f"plane {plane} has {len(res.frequencies)} modes for its "
+                         f"{len(res.coordinates)} coordinates: {', '.join(res.static)} {verb} "
+                         "no inertia and follow the others statically (no mode of their own)")
+    return notes
+
+
 def _cmd_modes(args: argparse.Namespace, out: IO[str]) -> int:
     case = case_from_args(args, _KINDS)
     if args.provenance and case.kind not in BUILT_KINDS:
         raise ValueError(f"--provenance: a {case.kind} deck is not built from its geometry "
                          f"(decks of kind {', '.join(BUILT_KINDS)} are)")
+    if case.kind == "r4_linked_balloon":
+        refuse(args, ["motion"], f"an {case.kind} deck (it selects R3 motions; R4 modes are "
+               "chosen with --plane)")
+    else:
+        refuse(args, ["plane"], f"a{'n' if case.kind[0] in 'aeiour' else ''} {case.kind} "
+               "deck (it selects R4 planes; R3 modes are chosen with --motion)")
+    if args.provenance:
+        refuse(args, ["plane", "motion", "shapes"], "--provenance (it lists the inputs, not "
+               "the modes)")
     system = None
     if case.kind in BUILT_KINDS:
         built = built_balloon(case)
@@ -158,6 +193,9 @@ def _cmd_modes(args: argparse.Namespace, out: IO[str]) -> int:
     motions = args.motion or ("longitudinal", "lateral")
     planes = args.plane or (1, 2, 3)
     emit(modes_frame(case, planes, motions, args.shapes, system), args.format, out)
+    if case.kind == "r4_linked_balloon":
+        for note in static_notes(case.build(), planes):
+            print(f"tbal modes: note: {note}", file=sys.stderr)
     return 0
 
 

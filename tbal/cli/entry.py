@@ -12,19 +12,29 @@ runs, every number given on the command line is checked to be finite
 with one line ``tbal COMMAND: error: ...`` on standard error (see
 :func:`tbal.cli.output.error_text`) and exit status 2, never a traceback.
 Set ``TBAL_DEBUG=1`` to see the traceback of an unexpected error.
+
+Before a command runs, :func:`main` also refuses a single-valued option
+given twice (:mod:`tbal.cli.flags`) and an invalid ``MPLBACKEND`` (an
+environment problem, not the deck's); numbers such as ``-1e3`` are values, not
+options.  Output that the terminal's encoding cannot show is written with
+ASCII spellings (``ft3``, ``-``) or backslash escapes rather than failing, and
+a closed standard output discards the results quietly (the command still
+runs, for the files it writes).
 """
 
 from __future__ import annotations
 
 import argparse
+import codecs
 import os
 import sys
 import warnings
 from typing import IO, Sequence
 
 from . import data, design, dynamics, rerun, stability
+from .flags import GIVEN_ATTR, NEGATIVE_NUMBER, check_repeats, record
 from .options import check_finite_flags, command_parser, flags_given, numeric_inputs
-from .output import error_text
+from .output import ascii_fallback, error_text
 
 __all__ = ["build_parser", "main"]
 
@@ -45,6 +55,7 @@ def build_parser() -> argparse.ArgumentParser:
         "Run 'tbal COMMAND --help' for each command's options.",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    parser._negative_number_matcher = NEGATIVE_NUMBER
     sub = parser.add_subparsers(title="commands", metavar="COMMAND")
     data.add_atmosphere(sub)
     design.add_commands(sub)
@@ -62,6 +73,35 @@ def _silence_stdout() -> None:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     except (OSError, ValueError, AttributeError):  # pragma: no cover - no real stdout
         pass
+
+
+def _check_mplbackend() -> None:
+    """Refuse an ``MPLBACKEND`` matplotlib cannot use, before a command imports matplotlib."""
+    backend = os.environ.get("MPLBACKEND")
+    if not backend or "matplotlib" in sys.modules:
+        return
+    try:
+        import matplotlib  # noqa: F401  (reads MPLBACKEND and validates it)
+    except ValueError as exc:
+        reason = str(exc).split(";")[-1].strip()
+        raise ValueError(f"environment variable MPLBACKEND={backend!r} is not a matplotlib "
+                         f"backend ({reason}); unset it or set MPLBACKEND=Agg") from None
+
+
+def _tolerant_streams() -> None:
+    """Let standard output and error fall back to ASCII spellings their encoding lacks."""
+    try:
+        codecs.lookup_error("tbal_ascii")
+    except LookupError:
+        codecs.register_error("tbal_ascii", ascii_fallback)
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        encoding = str(getattr(stream, "encoding", "") or "").lower().replace("-", "")
+        if reconfigure is not None and encoding not in ("utf8", "utf16", "utf32"):
+            try:
+                reconfigure(errors="tbal_ascii")
+            except (ValueError, OSError):  # pragma: no cover - a detached stream
+                pass
 
 
 def main(argv: Sequence[str] | None = None, out: IO[str] | None = None) -> int:
@@ -82,7 +122,10 @@ def main(argv: Sequence[str] | None = None, out: IO[str] | None = None) -> int:
         invalid input (one line on standard error naming the input), 130 when
         interrupted.
     """
-    out = sys.stdout if out is None else out
+    _tolerant_streams()
+    if out is None:
+        # a closed standard output (``tbal ... >&-``): run, and discard the results
+        out = sys.stdout if sys.stdout is not None else open(os.devnull, "w", encoding="utf-8")
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     args = parser.parse_args(argv)  # a usage error exits with status 2 and argparse's message
@@ -95,7 +138,11 @@ def main(argv: Sequence[str] | None = None, out: IO[str] | None = None) -> int:
         with warnings.catch_warnings():
             # an overflow is never an answer: it becomes a numerical failure naming the inputs
             warnings.filterwarnings("error", message="overflow encountered", category=RuntimeWarning)
+            counts = record(sub, argv[argv.index(args.command_name) + 1:])
+            setattr(args, GIVEN_ATTR, counts)
+            check_repeats(sub, counts)
             check_finite_flags(sub, args)
+            _check_mplbackend()
             status = int(args.handler(args, out))
         out.flush()
         return status

@@ -23,6 +23,7 @@ import re
 import sys
 from typing import IO, TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
+from .flags import NEGATIVE_NUMBER
 from .output import FORMATS
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
@@ -42,6 +43,7 @@ __all__ = [
     "flag_name",
     "flags_given",
     "numeric_inputs",
+    "set_overrides",
     "warn_unused",
 ]
 
@@ -105,6 +107,7 @@ def add_command(
         epilog="example:\n" + "\n".join("  " + line for line in example.strip().splitlines()),
         formatter_class=_HelpFormatter,
     )
+    parser._negative_number_matcher = NEGATIVE_NUMBER  # -1e3 is a value, not an option
     parser.add_argument(
         "--format",
         choices=FORMATS,
@@ -132,7 +135,8 @@ def add_case_options(parser: argparse.ArgumentParser, kinds: Sequence[str]) -> N
     )
     parser.add_argument(
         "--set", action="append", default=[], metavar="SECTION.FIELD=VALUE",
-        help="change one field of the deck, e.g. --set system.payload_lb=1200 (repeatable)",
+        help="change one field of the deck, e.g. --set system.payload_lb=1200 (repeat --set "
+        "for more fields; each field once)",
     )
 
 
@@ -169,17 +173,15 @@ def case_from_args(
     """
     from ..decks import loading as cases  # pandas and the deck schemas: only when a command runs
 
-    overrides: dict[str, object] = {}
-    for item in args.set:
-        key, eq, value = item.partition("=")
-        if not eq:
-            raise ValueError(f"--set {item!r} must be SECTION.FIELD=VALUE")
-        overrides[key.strip()] = value.strip()
+    overrides = set_overrides(args.set)
     set_keys = set(overrides)
     flag_of: dict[str, str] = {}
     for attr, key in (flags or {}).items():
         value = getattr(args, attr, None)
         if value is not None:
+            if key in overrides:
+                raise ValueError(f"{flag_name(attr)} and --set {key}=... both set {key}; "
+                                 "give one of them")
             overrides[key] = value
             flag_of[key] = flag_name(attr)
             set_keys.add(key)
@@ -202,6 +204,9 @@ def case_from_args(
             raise ValueError(f"give --case (a deck of kind {' or '.join(kinds)}); 'tbal cases' lists them")
     except ValueError as exc:
         text = str(exc).removeprefix("command line: ")
+        if not args.case:  # a deck from flags alone: name the flag of a missing field too
+            flag_of = {**{key: flag_name(attr) for attr, key in (flags or {}).items()}, **flag_of}
+            text = text.replace("missing field ", "missing ")
         for key, flag in flag_of.items():
             text = text.replace(key, flag)
         raise ValueError(text) from None
@@ -212,6 +217,46 @@ def case_from_args(
     if entry is not None:
         warn_unused(args, case, entry[0], entry[1], set_keys, flag_of)
     return case
+
+
+def set_overrides(items: Sequence[str]) -> dict[str, str]:
+    """The fields ``--set`` changes: each item exactly one ``SECTION.FIELD=VALUE``.
+
+    Parameters
+    ----------
+    items : sequence of str
+        The values of the repeated ``--set``.
+
+    Returns
+    -------
+    dict of str to str
+        ``"section.field"`` → the value's text.
+
+    Raises
+    ------
+    ValueError
+        Naming ``--set`` and the item, if an item has no ``=``, a second ``=``,
+        a line break, no ``SECTION.`` or no value, or sets a field already set.
+    """
+    out: dict[str, str] = {}
+    for item in items:
+        key, eq, value = item.partition("=")
+        key, value = key.strip(), value.strip()
+        form = "; each --set takes exactly one SECTION.FIELD=VALUE (repeat --set for more fields)"
+        if any(c in item for c in "\n\r\v\f\x00"):
+            raise ValueError(f"--set {item!r} holds a line break{form}")
+        if not eq:
+            raise ValueError(f"--set {item!r} must be SECTION.FIELD=VALUE")
+        if "=" in value:
+            raise ValueError(f"--set {item!r} has a second '='{form}")
+        section, dot, name = key.partition(".")
+        if not (section and dot and name) or not value:
+            raise ValueError(f"--set {item!r} must be SECTION.FIELD=VALUE with a section, a "
+                             "field and a value (e.g. --set system.payload_lb=1200)")
+        if key in out:
+            raise ValueError(f"--set {key} given twice ({out[key]!r} and {value!r}); give it once")
+        out[key] = value
+    return out
 
 
 def _bundled_values(kind: str) -> list[dict]:

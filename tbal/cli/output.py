@@ -8,21 +8,69 @@ raised into the one line :func:`tbal.cli.entry.main` prints.
 from __future__ import annotations
 
 import json
+import math
 import re
 from typing import IO, TYPE_CHECKING, Mapping
 
 if TYPE_CHECKING:  # pragma: no cover - annotations only
     import pandas as pd
 
-__all__ = ["FORMATS", "emit", "emit_sections", "error_text"]
+__all__ = ["ASCII_SPELLINGS", "FORMATS", "MISSING", "ascii_fallback", "emit", "emit_sections",
+           "error_text"]
 
 #: output formats every command accepts.
 FORMATS: tuple[str, ...] = ("table", "csv", "json")
+
+#: how a table shows a value that does not exist (NaN: e.g. the time to half of a neutral
+#: root); CSV leaves the cell empty and JSON writes null.
+MISSING: str = "\u2014"
+
+#: ASCII spellings of the non-ASCII characters tbal prints, for a terminal without them.
+ASCII_SPELLINGS: dict[str, str] = {
+    "\u2013": "-", "\u2014": "-", "\u2212": "-", "\u00b2": "2", "\u00b3": "3", "\u00b0": " deg",
+    "\u00b7": "*", "\u00d7": "x", "\u00b1": "+-", "\u00a7": "S", "\u2026": "...",
+    "\u2264": "<=", "\u2265": ">=", "\u2248": "~", "\u2192": "->", "\u221a": "sqrt",
+    "\u00bd": "1/2", "\u2018": "'", "\u2019": "'", "\u201c": '"', "\u201d": '"',
+    "\u00b5": "u", "\u03bc": "u", "\u03c0": "pi", "\u03b1": "alpha", "\u03b2": "beta",
+    "\u03b3": "gamma", "\u03b4": "delta", "\u03b5": "eps", "\u03b6": "zeta", "\u03b7": "eta",
+    "\u03b8": "theta", "\u03bb": "lambda", "\u03c1": "rho", "\u03c3": "sigma", "\u03c4": "tau",
+    "\u03c6": "phi", "\u03c8": "psi", "\u03c9": "omega", "\u03a9": "Omega", "\u0394": "Delta",
+    "\u2080": "0", "\u2081": "1", "\u2082": "2", "\u2083": "3", "\u207b": "-", "\u00b9": "1",
+}
+
+
+def ascii_fallback(exc: UnicodeError) -> tuple[str, int]:
+    """Codec error handler: ASCII spellings (:data:`ASCII_SPELLINGS`), else ``\\uXXXX``.
+
+    Registered by :func:`tbal.cli.entry.main` as ``"tbal_ascii"`` for standard output and
+    error when their encoding is not UTF, so a result always prints.
+
+    Parameters
+    ----------
+    exc : UnicodeEncodeError
+        The characters the encoding lacks.
+
+    Returns
+    -------
+    tuple of (str, int)
+        The replacement and where encoding resumes.
+    """
+    if not isinstance(exc, UnicodeEncodeError):
+        raise exc
+    text = exc.object[exc.start:exc.end]
+    out = []
+    for ch in text:
+        spelt = ASCII_SPELLINGS.get(ch)
+        out.append(spelt if spelt is not None else
+                   (f"\\u{ord(ch):04x}" if ord(ch) <= 0xFFFF else f"\\U{ord(ch):08x}"))
+    return "".join(out), exc.end
 
 
 def _float_text(x: float) -> str:
     import numpy as np
 
+    if np.isnan(x):
+        return MISSING
     if not np.isfinite(x):
         return str(x)
     return f"{x:.6g}"
@@ -36,8 +84,10 @@ def emit(frame: pd.DataFrame, fmt: str, out: IO[str], *, index: bool = False) ->
     frame : pandas.DataFrame
         What to print.
     fmt : str
-        ``"table"`` (aligned text, six significant digits), ``"csv"`` (full
-        precision) or ``"json"`` (a list of records, full precision).
+        ``"table"`` (aligned text, six significant digits, a missing value as
+        :data:`MISSING`), ``"csv"`` (full precision, a missing value empty) or
+        ``"json"`` (a list of records, full precision, numbers as JSON numbers, a
+        missing value as null).
     out : file-like
         Where to write.
     index : bool
@@ -92,8 +142,33 @@ def _table_text(frame: pd.DataFrame) -> str:
     return "\n".join(rows)
 
 
+def _json_value(v: object) -> object:
+    """A cell as JSON: numbers as numbers (every digit), NaN and infinities as null."""
+    import numpy as np
+
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
+    if isinstance(v, (list, tuple)):
+        return [_json_value(x) for x in v]
+    if isinstance(v, np.generic):
+        v = v.item()
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if v is None or isinstance(v, (bool, int, float, str)):
+        return v
+    try:
+        import pandas as pd
+
+        if pd.isna(v):
+            return None
+    except (TypeError, ValueError):
+        pass
+    return str(v)
+
+
 def _records(frame: pd.DataFrame) -> list[dict]:
-    return json.loads(frame.to_json(orient="records", double_precision=15))
+    return [{str(k): _json_value(v) for k, v in row.items()}
+            for row in frame.to_dict(orient="records")]
 
 
 def emit_sections(

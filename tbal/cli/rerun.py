@@ -26,7 +26,10 @@ def _cmd_rerun(args: argparse.Namespace, out: IO[str]) -> int:
         emit(pd.DataFrame({"chapter": rerun.chapters()}), args.format, out)
         return 0
     if args.list:
-        emit(rerun.parameters_frame(args.chapter), args.format, out)
+        frame = rerun.parameters_frame(args.chapter)
+        if args.format != "table":  # the values themselves, not their Python spelling
+            frame["default"] = [p.default for p in rerun.parameters(args.chapter).values()]
+        emit(frame, args.format, out)
         return 0
     values: dict[str, str] = {}
     for name, value in args.parameter or []:

@@ -37,6 +37,11 @@ class ModalResult:
         The same eigenvectors scaled to ``Xᵀ M X = 1``.
     coordinates : tuple of str
         Names of the rows of ``shapes``.
+    static : tuple of str
+        Coordinates without inertia, condensed out: they follow the others
+        statically and have no mode of their own, so the plane has
+        ``len(coordinates) - len(static)`` modes (R4's LACATE: the massless
+        connector's spin ``theta3_2``, ``I33_2 = 0``).
     """
 
     plane: int
@@ -44,6 +49,7 @@ class ModalResult:
     shapes: np.ndarray
     mass_normalized: np.ndarray
     coordinates: tuple[str, ...]
+    static: tuple[str, ...] = ()
 
     @property
     def periods(self) -> np.ndarray:
@@ -72,7 +78,8 @@ def solve_modes(mats: PlaneMatrices, unstable_hint: str = "") -> ModalResult:
     """Undamped natural frequencies and mode shapes of one plane (eq. 17).
 
     Solves ``K X = Ω² M X`` with :func:`scipy.linalg.eigh`; coordinates with zero
-    inertia are condensed out statically (they then follow the others without lag).
+    inertia are condensed out statically (they then follow the others without lag,
+    and have no mode of their own: :attr:`ModalResult.static` names them).
 
     Parameters
     ----------
@@ -115,7 +122,8 @@ def solve_modes(mats: PlaneMatrices, unstable_hint: str = "") -> ModalResult:
         first = np.flatnonzero(np.abs(col) > 1e-9 * np.max(np.abs(col)))[0]
         shapes[:, n] = col / col[first]
         full[:, n] = col * np.sign(col[first])
-    return ModalResult(mats.plane, np.sqrt(lam), shapes, full, mats.coordinates)
+    return ModalResult(mats.plane, np.sqrt(lam), shapes, full, mats.coordinates,
+                       tuple(mats.coordinates[i] for i in b))
 
 
 def mass_metric_cosines(shapes, M) -> np.ndarray:

@@ -228,7 +228,7 @@ def test_system_from_flags_only():
         (["--case", "r1_bj_46k_nolaro", "--set", "volume"], "SECTION.FIELD=VALUE"),
         (["--case", "no_such_case"], "no bundled case"),
         (["--case", "r4_lacate"], "r4_linked_balloon deck"),
-        (["--shape", "bj"], "missing field system.volume_ft3"),
+        (["--shape", "bj"], "missing --volume-ft3"),
     ],
 )
 def test_system_bad_input(argv, message, capsys):
@@ -275,9 +275,9 @@ def test_cable_from_flags_matches_solve():
     code, text = run("cable", "--breaking-strength-lb", "3813", "--top-altitude-ft", "5000",
                      "--lift-lb", "1058", "--drag-lb", "352", "--format", "json")
     assert code == 0
-    items = {r["item"]: r["value"] for r in json.loads(text)}
+    items = {r["item"]: r["value"] for r in json.loads(text)["cable"]}
     ref = cable.solve(tethers.nolaro(3813.0), 5000.0, 1058.0, 352.0)
-    assert_allclose(float(items["cable length"]), ref.length_ft, rtol=1e-5)
+    assert_allclose(items["cable length"], ref.length_ft, rtol=1e-12)
 
 
 def test_cable_profile_section():

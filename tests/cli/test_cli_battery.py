@@ -112,12 +112,20 @@ def numeric_options(command: str) -> list[tuple[str, str]]:
 
 
 def base_for(command: str, flag: str) -> list[str]:
+    """The base invocation without ``flag`` and its values (a repeated option is refused)."""
+    start = BASE[command]
     if command == "atmosphere" and flag in ("--from-ft", "--to-ft", "--step-ft"):
-        return list(SWEEP)
+        start = SWEEP
     if command == "cable" and flag in ("--volume-ft3", "--altitude-ft", "--payload-lb",
                                         "--operating-time-hr", "--amgal-shortfall"):
-        return ["cable", "--case", "r1_bj_46k_nolaro"]  # these flags change the deck
-    return list(BASE[command])
+        start = ["cable", "--case", "r1_bj_46k_nolaro"]  # these flags change the deck
+    base, skip = [], False
+    for token in start:
+        if token.startswith("--"):
+            skip = token == flag
+        if not skip:
+            base.append(token)
+    return base
 
 
 def param(command: str, flag: str, value: str):
