@@ -58,6 +58,10 @@ def _cmd_rerun(args: argparse.Namespace, out: IO[str]) -> int:
         )
         return 1
     emit(result.to_frame(), args.format, out)
+    from ..booktools.glued import extrapolation_notes
+
+    for note in extrapolation_notes(result.notebook):  # the reader's case beyond a model
+        print(f"tbal rerun: note: extrapolated: {note}", file=sys.stderr)
     return 0
 
 

@@ -246,3 +246,31 @@ def test_a_plane_without_a_mode_is_reported():
 def test_every_plane_with_all_its_modes_has_no_note():
     code, _, err = call("modes", "--case", "r4_lacate", "--plane", "1", "2")
     assert code == 0 and "note" not in err, err
+
+
+def test_rerun_prints_the_chapters_extrapolation_notes(monkeypatch, tmp_path):
+    """A reader's case beyond a model gets the ``note: extrapolated`` of every command."""
+    from pathlib import Path
+
+    import IPython.core.formatters
+
+    from tbal.booktools import rerun
+
+    bundle, meta = IPython.core.formatters.format_display_data(("spin 0.2 rad/s is too fast",))
+    meta["scrapbook"] = {"name": "r4gr_extrapolation",
+                         "mime_prefix": "application/papermill.record/"}
+    nb = {"cells": [{"cell_type": "code", "source": "", "outputs": [
+        {"output_type": "display_data", "metadata": meta,
+         "data": {"application/papermill.record/" + k: v for k, v in bundle.items()}}]}]}
+    executed = tmp_path / "gust_response.ipynb"
+    executed.write_text(json.dumps(nb), encoding="utf-8")
+
+    def fake_rerun(chapter, values, output_dir, **kw):
+        return rerun.RerunResult(Path(chapter), executed, None, dict(values))
+
+    monkeypatch.setattr(rerun, "rerun", fake_rerun)
+    code, out, err = call("rerun", "r4/gust_response", "-p", "spin_rate_rad_s", "0.2",
+                          "-o", str(tmp_path / "out"), "--no-html")
+    assert code == 0 and str(executed) in out
+    assert err.strip().splitlines() == [
+        "tbal rerun: note: extrapolated: spin 0.2 rad/s is too fast"]
