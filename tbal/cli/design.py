@@ -74,6 +74,13 @@ def report_checks(command: str, reasons: Sequence[str], notes: Sequence[str],
     return 1 if (strict and reasons) else 0
 
 
+def _refuse_shortfall(args: argparse.Namespace, tether_kind: str | None) -> None:
+    """``--amgal-shortfall`` sizes an Amgal tether only: refused for a NOLARO one."""
+    if tether_kind == "nolaro":
+        refuse(args, ["amgal_shortfall"], "a NOLARO tether (it is the shortfall allowed to a "
+               "listed Amgal size)")
+
+
 def _add_strict(p: argparse.ArgumentParser) -> None:
     p.add_argument("--strict", action="store_true",
                    help="exit with status 1 when a design check fails (they are always "
@@ -127,6 +134,7 @@ def _cmd_system(args: argparse.Namespace, out: IO[str]) -> int:
     from .. import sizing
 
     case = case_from_args(args, _KINDS, _flags(), default_kind="r1_system")
+    _refuse_shortfall(args, case.section("system").get("tether_kind"))
     summary = sizing.system(**case.section("system"), solve_cable=not args.no_cable)
     if args.format == "table":
         emit(system_frame(summary), "table", out)
@@ -204,6 +212,7 @@ def _cmd_size(args: argparse.Namespace, out: IO[str]) -> int:
                               ("--altitude-ft", altitudes), ("--payload-lb", payloads)) if not v]
     if missing:
         raise ValueError(f"missing {', '.join(missing)} (or give --case)")
+    _refuse_shortfall(args, tether_kind)
     shortfall = args.amgal_shortfall if args.amgal_shortfall is not None else base.get(
         "amgal_shortfall", 0.0)
     rows = []

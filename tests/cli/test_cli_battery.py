@@ -119,6 +119,9 @@ def base_for(command: str, flag: str) -> list[str]:
     if command == "cable" and flag in ("--volume-ft3", "--altitude-ft", "--payload-lb",
                                         "--operating-time-hr", "--amgal-shortfall"):
         start = ["cable", "--case", "r1_bj_46k_nolaro"]  # these flags change the deck
+    if flag == "--amgal-shortfall" and command in ("system", "size"):  # NOLARO refuses it
+        start = [{"r1_bj_46k_nolaro": "r1_bj_75k_amgal", "nolaro": "amgal"}.get(t, t)
+                 for t in start]
     base, skip = [], False
     for token in start:
         if token.startswith("--"):
@@ -293,6 +296,8 @@ def test_extreme_values_never_leak(command, flag, value):
     (["modes", "--case", "r4_lacate", "--set", "system.r1='3 s'"], "system.r1"),
     (["system", "--case", "r1_bj_46k_nolaro", "--set", "system.altitude_ft=1e9"], "system.altitude_ft"),
     (["weight", "--case", "r1_bj_46k_nolaro", "--set", "system.volume_ft3=0"], "system.volume_ft3"),
+    (["system", "--case", "r1_bj_46k_nolaro", "--set", 'system.payload_lb="50 kg"'], "a force in lb"),
+    (["modes", "--case", "r4_lacate", "--set", "system.m0=" + "[" * 5000 + "]" * 5000], "system.m0"),
 ])
 def test_out_of_range_deck_fields_name_the_field(argv, field):
     code, _, err = call(argv)

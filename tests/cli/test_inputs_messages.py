@@ -123,6 +123,10 @@ def test_repeatable_options_still_repeat():
      "--summary-only"),
     (["scorecard", "--update-baseline", "--report", "R4", "--check"], "--check",
      "--update-baseline"),
+    (["system", "--case", "r1_bj_46k_nolaro", "--amgal-shortfall", "0.1"], "--amgal-shortfall",
+     "a NOLARO tether"),
+    (["size", "--shape", "bj", "--altitude-ft", "5000", "--payload-lb", "1000", "--tether-kind",
+      "nolaro", "--amgal-shortfall", "0"], "--amgal-shortfall", "a NOLARO tether"),
 ])
 def test_an_option_that_does_not_apply_is_refused(argv, flag, what):
     code, _, err = call(*argv)
