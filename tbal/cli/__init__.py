@@ -11,13 +11,16 @@ ft``), or the file and field of a deck.  The same single error path
 output, a deck that is not UTF-8 and a numerical failure in numpy or scipy
 into such a line; no command prints a traceback.  Sweeps are capped before
 anything is allocated (``--max-points``), and deck fields the command does not
-use are named in a warning.
+use are named in a warning.  ``--format json`` writes numbers as JSON numbers,
+in one shape per command (README, "Output formats").
 
 Modules:
 
 * :mod:`tbal.cli.entry` — the entry point :func:`main` and :func:`build_parser`;
 * :mod:`tbal.cli.output` — the shared output formats (:func:`emit`, :func:`emit_sections`);
 * :mod:`tbal.cli.options` — registering a command, and the ``--case``/``--set`` deck options;
+* :mod:`tbal.cli.flags` — which options a command line gives: a repeated option or one that
+  does not apply is refused, never silently dropped;
 * one module per command family: :mod:`tbal.cli.data` (``atmosphere``,
   ``scorecard``, ``cases``), :mod:`tbal.cli.design` (R1: ``cable``, ``weight``,
   ``system``, ``size``), :mod:`tbal.cli.dynamics` (``modes``),

@@ -219,6 +219,10 @@ def case_from_args(
     return case
 
 
+#: characters that break a line (:meth:`str.splitlines`), and NUL: never inside one --set.
+_LINE_BREAKS = "\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029\x00"
+
+
 def set_overrides(items: Sequence[str]) -> dict[str, str]:
     """The fields ``--set`` changes: each item exactly one ``SECTION.FIELD=VALUE``.
 
@@ -243,7 +247,7 @@ def set_overrides(items: Sequence[str]) -> dict[str, str]:
         key, eq, value = item.partition("=")
         key, value = key.strip(), value.strip()
         form = "; each --set takes exactly one SECTION.FIELD=VALUE (repeat --set for more fields)"
-        if any(c in item for c in "\n\r\v\f\x00"):
+        if any(c in item for c in _LINE_BREAKS):
             raise ValueError(f"--set {item!r} holds a line break{form}")
         if not eq:
             raise ValueError(f"--set {item!r} must be SECTION.FIELD=VALUE")

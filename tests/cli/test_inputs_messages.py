@@ -278,3 +278,35 @@ def test_rerun_prints_the_chapters_extrapolation_notes(monkeypatch, tmp_path):
     assert code == 0 and str(executed) in out
     assert err.strip().splitlines() == [
         "tbal rerun: note: extrapolated: spin 0.2 rad/s is too fast"]
+
+
+# ----------------------------------------------------------------------------- properties
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from tbal.cli.flags import NEGATIVE_NUMBER  # noqa: E402
+from tbal.cli.options import set_overrides  # noqa: E402
+
+_NAME = st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(max_value=-1e-300, allow_nan=False, allow_infinity=True))
+def test_every_negative_number_reads_as_a_value(x):
+    for text in (repr(x), f"{x:e}", f"{x:g}", f"{x:E}"):
+        assert NEGATIVE_NUMBER.match(text), text
+
+
+@settings(max_examples=200, deadline=None)
+@given(_NAME, _NAME, st.text(min_size=1, max_size=12).filter(lambda v: v.strip()))
+def test_set_keeps_one_field_or_refuses_naming_set(section, field, value):
+    item = f"{section}.{field}={value}"
+    try:
+        out = set_overrides([item])
+    except ValueError as exc:
+        assert str(exc).startswith("--set ")
+        assert "=" in value or len(f"{value}x".splitlines()) > 1 or "\x00" in value
+    else:
+        assert out == {f"{section}.{field}": value.strip()}
+        assert "=" not in value
