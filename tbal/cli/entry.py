@@ -120,7 +120,8 @@ def main(argv: Sequence[str] | None = None, out: IO[str] | None = None) -> int:
         Exit status: 0 on success, 1 if ``scorecard --check`` found rows outside
         tolerance or ``rerun`` found a failing cell, 2 on a usage error or
         invalid input (one line on standard error naming the input), 130 when
-        interrupted.
+        interrupted (a rerun: 128 + the signal's number, 130 for SIGINT and 143
+        for SIGTERM).
     """
     _tolerant_streams()
     if out is None:

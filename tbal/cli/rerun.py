@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 from typing import IO, Iterator
 
+from .flags import refuse
 from .options import add_command, check_flag
 from .output import emit
 
@@ -55,12 +56,17 @@ def _cmd_rerun(args: argparse.Namespace, out: IO[str]) -> int:
     from ..booktools.rerun_output import RerunFailed, RerunInterrupted
 
     check_flag(args.timeout_s, "--timeout-s", 0.0, rerun.MAX_TIMEOUT_S, lo_open=True, unit="s")
+    run_options = ["parameter", "output_dir", "no_html", "timeout_s"]
     if args.chapter is None:
+        refuse(args, run_options + ["list"], "the list of chapters (without a chapter "
+               "nothing runs)")
         import pandas as pd
 
         emit(pd.DataFrame({"chapter": rerun.chapters()}), args.format, out)
         return 0
     if args.list:
+        refuse(args, run_options, "--list (which lists the chapter's parameters and runs "
+               "nothing)")
         frame = rerun.parameters_frame(args.chapter)
         if args.format != "table":  # the values themselves, not their Python spelling
             frame["default"] = [p.default for p in rerun.parameters(args.chapter).values()]

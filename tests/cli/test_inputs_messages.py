@@ -127,6 +127,12 @@ def test_repeatable_options_still_repeat():
      "a NOLARO tether"),
     (["size", "--shape", "bj", "--altitude-ft", "5000", "--payload-lb", "1000", "--tether-kind",
       "nolaro", "--amgal-shortfall", "0"], "--amgal-shortfall", "a NOLARO tether"),
+    (["rerun", "-o", "somewhere"], "--output-dir", "the list of chapters"),
+    (["rerun", "--list"], "--list", "the list of chapters"),
+    (["rerun", "r1/s1_introduction", "--list", "-p", "reader_altitude_ft", "1"], "--parameter",
+     "--list"),
+    (["rerun", "r1/s1_introduction", "--list", "--no-html"], "--no-html", "--list"),
+    (["rerun", "r1/s1_introduction", "--list", "--timeout-s", "5"], "--timeout-s", "--list"),
 ])
 def test_an_option_that_does_not_apply_is_refused(argv, flag, what):
     code, _, err = call(*argv)
