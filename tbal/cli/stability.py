@@ -30,7 +30,8 @@ if TYPE_CHECKING:  # pragma: no cover - annotations only
 __all__ = ["DESIGN_KINDS", "COLUMNS", "DEFAULT_WINDS", "BAND_COLUMNS", "add_commands",
            "design_from_case", "stability_frame", "estimated_note", "dynamics_columns"]
 
-#: the columns of ``tbal stability``, in order.
+#: the columns of ``tbal stability``, in order: the mode columns are the least-damped
+#: resolved mode's (:mod:`tbal.tethered.resolved_modes`), ``stable`` takes every root.
 COLUMNS = ("wind_kt", "motion", "natural_frequency_rad_s", "damping_ratio", "time_to_half_s",
            "stable", "downwind_ft", "altitude_ft", "tension_lb")
 #: winds of a map when ``--wind-kt`` is not given (1 kt to the survival wind).
@@ -98,7 +99,7 @@ def _reference_altitude(built: BuiltBalloon) -> float | None:
 def stability_frame(built: BuiltBalloon, winds_kt, band: bool = False, *,
                     max_winds: int | None = None,
                     on_wind: Callable[[], object] | None = None) -> pd.DataFrame:
-    """One row per wind and motion: the least-damped mode and the equilibrium.
+    """One row per wind and motion: the least-damped resolved mode, the verdict and the equilibrium.
 
     Parameters
     ----------
@@ -150,7 +151,8 @@ def dynamics_columns(summary) -> dict[str, object]:
     -------
     dict
         ``operational_wind_kt``, ``survival_wind_kt`` and per wind and motion the verdict
-        (``stable``, ``unstable`` or ``no equilibrium``) and the least-damped damping ratio;
+        (``stable``, ``unstable`` or ``no equilibrium``) and the least-damped resolved mode's
+        damping ratio;
         ``dynamics_note`` holds a reason the system could not be built, and ``_built`` the
         built system (for the estimated-inputs note).
     """
@@ -215,7 +217,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     """
     p = add_command(
         sub, "stability",
-        "stability map: equilibrium and least-damped longitudinal and lateral modes against wind",
+        "stability map: equilibrium, least-damped resolved longitudinal and lateral modes and "
+        "verdicts (every root) against wind",
         "tbal stability --case r1_bj_46k_nolaro --wind-kt 10 20 31\n"
         "tbal stability --case r1_gac1649_80k_nolaro --wind-kt 40 --band --format csv",
         _cmd_stability,

@@ -19,10 +19,13 @@ What is compared, per count:
 
 A stable motion's least-damped root is not compared, only recorded: it is the chain's highest
 link mode, whose frequency rises in proportion to N and whose damping ratio falls toward zero,
-so it has no limit.  The finest count is the reference (no extrapolation); how far it may still
-be from the continuous cable is shown by its difference from the count two places below it in
-the sequence (:attr:`LinkCount.finest_change`): when that difference exceeds the tolerances the
-link count found is only a lower bound (:attr:`LinkCount.resolved` is False).
+so it has no limit.  Recorded beside it is the mode the stability maps report, the least-damped
+of the low modes the chain resolves (:mod:`tbal.tethered.resolved_modes`).
+
+The finest count is the reference (no extrapolation); how far it may still be from the
+continuous cable is shown by its difference from the count two places below it in the sequence
+(:attr:`LinkCount.finest_change`): when that difference exceeds the tolerances the link count
+found is only a lower bound (:attr:`LinkCount.resolved` is False).
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ import pandas as pd
 from ..validation import check_array, check_positive
 from .equilibrium import equilibrium
 from .linear import lateral, longitudinal
+from .resolved_modes import reported_roots
 from .system import TetheredBalloon
 
 __all__ = ["DEFAULT_LINK_COUNTS", "MAX_LINK_COUNT", "MAX_MODES", "GROWING_1_S", "LinkCount",
@@ -83,6 +87,10 @@ class LinkCount:
     least_damped_frequency_rad_s, least_damped_ratio : dict of str to ndarray
         Per motion, the least-damped root's natural frequency (rad/s) and damping ratio,
         shape (K,): recorded, compared only through ``max_real_1_s`` when unstable.
+    reported_frequency_rad_s, reported_ratio : dict of str to ndarray
+        Per motion, the natural frequency (rad/s) and damping ratio of the mode a stability
+        map reports, the least-damped resolved low mode
+        (:func:`tbal.tethered.resolved_modes.reported_roots`), shape (K,): recorded.
     deviation : ndarray
         Per count, the largest difference from the reference in units of its tolerance
         (≤ 1: agrees), shape (K,).
@@ -113,6 +121,8 @@ class LinkCount:
     max_real_1_s: dict
     least_damped_frequency_rad_s: dict
     least_damped_ratio: dict
+    reported_frequency_rad_s: dict
+    reported_ratio: dict
     deviation: np.ndarray
     links_needed: int
     resolved: bool
@@ -130,8 +140,9 @@ class LinkCount:
             Index ``n_links``; columns ``link_length_ft``, ``altitude_ft``, ``downwind_ft``,
             ``top_tension_lb`` (ft, ft, ft, lb), per motion ``<m> k wn`` (rad/s) and
             ``<m> k zeta`` for the k-th lowest oscillatory mode, ``<m> max real`` (1/s),
-            ``<m> least-damped wn`` and ``<m> least-damped zeta`` (``m`` = ``lon`` or
-            ``lat``), and ``deviation`` (in units of tolerance).
+            ``<m> least-damped wn`` and ``<m> least-damped zeta``, ``<m> reported wn`` and
+            ``<m> reported zeta`` (``m`` = ``lon`` or ``lat``), and ``deviation`` (in units of
+            tolerance).
         """
         d: dict[str, np.ndarray] = {"link_length_ft": self.tether_length_ft
                                     / np.asarray(self.counts, float),
@@ -146,12 +157,15 @@ class LinkCount:
             d[f"{tag} max real"] = self.max_real_1_s[motion]
             d[f"{tag} least-damped wn"] = self.least_damped_frequency_rad_s[motion]
             d[f"{tag} least-damped zeta"] = self.least_damped_ratio[motion]
+            d[f"{tag} reported wn"] = self.reported_frequency_rad_s[motion]
+            d[f"{tag} reported zeta"] = self.reported_ratio[motion]
         d["deviation"] = self.deviation
         return pd.DataFrame(d, index=pd.Index(self.counts, name="n_links"))
 
 
-def _roots(model, n_modes: int) -> tuple[np.ndarray, np.ndarray, float, float, float]:
-    """The lowest oscillatory modes, largest real part and least-damped root of a model.
+def _roots(model, n_modes: int) -> tuple[np.ndarray, np.ndarray, float, float, float, float,
+                                         float]:
+    """The lowest oscillatory modes, largest real part, least-damped root and reported mode.
 
     From the roots alone, the eigenvalues of the first-order system matrix (python-control's
     poles, which :meth:`~tbal.tethered.linear.LinearModel.modes` uses), without the mode
@@ -168,7 +182,13 @@ def _roots(model, n_modes: int) -> tuple[np.ndarray, np.ndarray, float, float, f
     low_wn[:order.size] = wn[osc][order]
     low_z[:order.size] = zeta[osc][order]
     i = int(np.nanargmin(zeta)) if np.any(np.isfinite(zeta)) else int(np.argmax(p.real))
-    return low_wn, low_z, float(p.real.max()), float(wn[i]), float(zeta[i])
+    # one row per real root and complex pair, as the maps' modes tables
+    rows = np.flatnonzero(osc | (np.abs(p.imag) <= 1e-12 * np.maximum(wn, 1e-300)))
+    mask, _ = reported_roots(wn[rows], osc[rows])
+    band = rows[mask]
+    j = int(band[np.nanargmin(zeta[band])]) if np.any(np.isfinite(zeta[band])) else int(band[0])
+    return (low_wn, low_z, float(p.real.max()), float(wn[i]), float(zeta[i]), float(wn[j]),
+            float(zeta[j]))
 
 
 def _deviation(i: int, j: int, eq: np.ndarray, length_ft: float, wn: dict, zeta: dict,
@@ -197,6 +217,8 @@ def _cached(system: TetheredBalloon, wind_factor: float, counts: tuple[int, ...]
     top = {m: np.empty(k) for m in _MOTIONS}
     ld_wn = {m: np.empty(k) for m in _MOTIONS}
     ld_z = {m: np.empty(k) for m in _MOTIONS}
+    rp_wn = {m: np.empty(k) for m in _MOTIONS}
+    rp_z = {m: np.empty(k) for m in _MOTIONS}
     for i, n in enumerate(counts):
         s = base.with_(n_links=n)
         try:
@@ -213,7 +235,7 @@ def _cached(system: TetheredBalloon, wind_factor: float, counts: tuple[int, ...]
                                  "(a weightless tether has massless links: give "
                                  "tether_weight_lb_per_ft > 0 lb/ft)") from None
             (wn[motion][i], zeta[motion][i], top[motion][i], ld_wn[motion][i],
-             ld_z[motion][i]) = roots
+             ld_z[motion][i], rp_wn[motion][i], rp_z[motion][i]) = roots
     length = float(system.tether_length_ft)
     args = (eq, length, wn, zeta, top, frtol, zatol, ertol)
     dev = np.array([_deviation(i, k - 1, *args) for i in range(k)])
@@ -223,8 +245,8 @@ def _cached(system: TetheredBalloon, wind_factor: float, counts: tuple[int, ...]
         first -= 1
     change = _deviation(k - 1, k - 3, *args)
     return LinkCount(system.label, wind_factor, counts, length, eq[:, 0].copy(), eq[:, 1].copy(),
-                     eq[:, 2].copy(), wn, zeta, top, ld_wn, ld_z, dev, int(counts[first]),
-                     bool(change <= 1.0), change, frtol, zatol, ertol)
+                     eq[:, 2].copy(), wn, zeta, top, ld_wn, ld_z, rp_wn, rp_z, dev,
+                     int(counts[first]), bool(change <= 1.0), change, frtol, zatol, ertol)
 
 
 def clear_link_count_cache() -> None:

@@ -6,8 +6,15 @@ scaled as a whole, as the equilibrium's own continuation in wind speed does, eac
 starting from the last solved state — and linearizes it there
 (:mod:`tbal.tethered.linear`): per wind, C's altitude and downwind distance, the tension at
 both ends of the tether, the pitch trim, and for each motion (longitudinal, lateral) the
-least-damped mode with its natural frequency, damping ratio, period, time to half (or
-double) amplitude and whether every root of the motion is stable.
+least-damped resolved mode with its natural frequency, damping ratio, period, time to half
+(or double) amplitude and whether every root of the motion is stable.
+
+The mode reported is the least-damped of the motion's low modes that the N-link chain
+resolves (:mod:`tbal.tethered.resolved_modes`): the least-damped root of all is the chain's
+highest link mode, whose frequency rises with N and whose damping ratio falls toward zero
+(:mod:`tbal.tethered.link_count`), a product of the discretization.  The verdict
+(``stable``, ``max_real_1_s``) still takes every root: an unstable root anywhere, resolved
+or not, makes the motion unstable.
 
 The survival wind is R1's: :data:`tbal.wind.SURVIVAL_FACTOR` times the profile's wind at the
 reference altitude (R1 §I: 1.3 × operational).
@@ -29,6 +36,7 @@ from ..validation import check_array, check_positive
 from ..wind import SURVIVAL_FACTOR
 from .equilibrium import Equilibrium, equilibrium, equilibrium_from
 from .linear import lateral, longitudinal
+from .resolved_modes import reported_roots
 from .system import TetheredBalloon
 
 __all__ = ["MOTIONS", "MAX_WINDS", "MotionVerdict", "MapPoint", "StabilityMap", "stability_map",
@@ -45,12 +53,16 @@ NEUTRAL_1_S: float = 1e-9
 
 @dataclass(frozen=True)
 class MotionVerdict:
-    """The least-damped mode of one motion at one wind.
+    """The least-damped resolved mode of one motion at one wind, and its verdict.
+
+    The mode is the least-damped of the motion's low roots that the chain resolves
+    (:func:`tbal.tethered.resolved_modes.reported_roots`); ``max_real_1_s`` and ``stable``
+    take every root, resolved or not.
 
     Attributes
     ----------
     natural_frequency_rad_s : float
-        |s| of the least-damped root, rad/s.
+        |s| of the least-damped resolved root, rad/s.
     damping_ratio : float
         Its damping ratio (−1 for a real root growing, +1 for a real root decaying).
     period_s : float
@@ -68,6 +80,12 @@ class MotionVerdict:
         on its tether near calm; R3's "first" mode), rad/s; NaN if it has none.
     lowest_damping_ratio : float
         That mode's damping ratio (NaN if none).
+    excluded_roots : int
+        Roots (real roots, and complex pairs once) the mode was not chosen from: above the
+        low band or not resolved by the chain.
+    resolved : bool
+        Whether the mode reported is resolved (False only when the chain resolves none of
+        the low band: too few links; the mode is then the band's least-damped).
     """
 
     natural_frequency_rad_s: float
@@ -79,21 +97,26 @@ class MotionVerdict:
     label: str
     lowest_frequency_rad_s: float = float("nan")
     lowest_damping_ratio: float = float("nan")
+    excluded_roots: int = 0
+    resolved: bool = True
 
 
 def motion_verdict(model) -> MotionVerdict:
-    """The least-damped mode of a linear model (:class:`tbal.tethered.linear.LinearModel`).
+    """The least-damped resolved mode of a linear model and whether all its roots are stable.
 
     Parameters
     ----------
     model : LinearModel
+        :class:`tbal.tethered.linear.LinearModel`.
 
     Returns
     -------
     MotionVerdict
     """
     m = model.first_modes()
-    i = int(np.argmin(m["damping_ratio"].to_numpy()))
+    mask, ok = reported_roots(m["natural_frequency"].to_numpy(), (m["imag"] > 0).to_numpy())
+    cand = np.flatnonzero(mask)
+    i = int(cand[np.argmin(m["damping_ratio"].to_numpy()[cand])])
     r = m.iloc[i]
     wd = float(r["damped_frequency"])
     top = float(m["real"].max())
@@ -102,7 +125,8 @@ def motion_verdict(model) -> MotionVerdict:
                          float(2 * np.pi / wd) if wd > 0 else float("inf"),
                          float(r["time_to_half"]), top, bool(top <= NEUTRAL_1_S), str(r["label"]),
                          float(osc["natural_frequency"].iloc[0]) if len(osc) else float("nan"),
-                         float(osc["damping_ratio"].iloc[0]) if len(osc) else float("nan"))
+                         float(osc["damping_ratio"].iloc[0]) if len(osc) else float("nan"),
+                         int(mask.size - cand.size), ok)
 
 
 @dataclass(frozen=True)
@@ -177,8 +201,8 @@ class StabilityMap:
         pandas.DataFrame
             Columns ``wind_kt``, ``motion``, ``natural_frequency_rad_s``, ``damping_ratio``,
             ``period_s``, ``time_to_half_s``, ``max_real_1_s``, ``stable``, ``label``,
-            ``lowest_frequency_rad_s``, ``lowest_damping_ratio``,
-            ``wind_factor``, ``wind_at_balloon_kt``, ``altitude_ft``, ``downwind_ft``,
+            ``lowest_frequency_rad_s``, ``lowest_damping_ratio``, ``excluded_roots``,
+            ``resolved`` (:class:`MotionVerdict`), ``wind_factor``, ``wind_at_balloon_kt``, ``altitude_ft``, ``downwind_ft``,
             ``tension_lb`` (at C), ``anchor_tension_lb``, ``theta_deg``, ``reason``.
         """
         rows = []
@@ -195,6 +219,8 @@ class StabilityMap:
                     stable=v.stable if v else None, label=v.label if v else "",
                     lowest_frequency_rad_s=v.lowest_frequency_rad_s if v else _NAN,
                     lowest_damping_ratio=v.lowest_damping_ratio if v else _NAN,
+                    excluded_roots=v.excluded_roots if v else 0,
+                    resolved=v.resolved if v else None,
                     wind_factor=p.wind_factor, wind_at_balloon_kt=p.wind_at_balloon_kt,
                     altitude_ft=p.altitude_ft, downwind_ft=p.downwind_ft,
                     tension_lb=p.top_tension_lb, anchor_tension_lb=p.bottom_tension_lb,
@@ -316,7 +342,7 @@ def clear_map_cache() -> None:
 def stability_map(system: TetheredBalloon, winds_kt=None, *, reference_altitude_ft: float | None = None,
                   n_winds: int = 20, max_winds: int = MAX_WINDS,
                   on_wind: Callable[[], object] | None = None) -> StabilityMap:
-    """Equilibrium and least-damped modes of both motions against wind speed.
+    """Equilibrium and least-damped resolved modes of both motions against wind speed.
 
     Each wind scales the system's whole wind profile by ``wind / reference wind`` (the
     reference wind being the profile's at ``reference_altitude_ft``); the winds are solved
