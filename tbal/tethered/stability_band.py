@@ -4,8 +4,10 @@ Beyond the reports.  :func:`stability_band` repeats :func:`tbal.tethered.stabili
 over the estimated inputs — the rate-damping scale, the confluence point's station and the fins'
 effectiveness — one at a time at each edge; :func:`damping_margin` finds by bisection the
 rate-damping scale at which a motion changes stability; :func:`damping_sweep` tabulates one
-motion's least-damped mode against the damping scale and :func:`damping_for_ratio` finds the
-scale of a given damping ratio (R3's balloon against its flight test).
+motion's least-damped resolved mode (:mod:`tbal.tethered.resolved_modes`) against the damping
+scale and :func:`damping_for_ratio` finds the scale of a given damping ratio (R3's balloon
+against its flight test).  The band's damping ratios are those of the maps' reported modes (the
+least-damped resolved), its verdicts those of every root.
 """
 
 from __future__ import annotations
@@ -314,7 +316,7 @@ def damping_margin(system: TetheredBalloon, motion: str = "lateral", *, wind_fac
 
 
 def damping_sweep(system: TetheredBalloon, scales, motion: str = "lateral") -> pd.DataFrame:
-    """One motion's least-damped mode against the rate-damping scale.
+    """One motion's least-damped resolved mode and verdict against the rate-damping scale.
 
     Parameters
     ----------
@@ -348,7 +350,7 @@ def damping_for_ratio(system: TetheredBalloon, damping_ratio: float, motion: str
     """The rate-damping scale at which one of a motion's modes has a given damping ratio.
 
     Bisection on the damping ratio of the slowest oscillatory mode (``mode="slowest"``,
-    R3's first mode) or of the least-damped one (``"least_damped"``), from
+    R3's first mode) or of the least-damped resolved one (``"least_damped"``), from
     :func:`damping_sweep`; e.g. the scale at which R3's balloon has the damping its
     flight test measured.
 

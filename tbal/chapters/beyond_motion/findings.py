@@ -55,8 +55,12 @@ def r1_maps(n_winds: int = 20) -> dict[str, StabilityMap]:
 
 
 def map_summary(maps: dict[str, StabilityMap]) -> pd.DataFrame:
-    """Per system: winds, the verdict of each motion, and the least-damped roots at the
-    operational wind (the map's point nearest it).
+    """Per system: winds, the verdict of each motion, and at the operational wind (the map's
+    point nearest it) the longitudinal least-damped resolved mode and the lateral divergence.
+
+    The verdicts take every root; ``lon. ζ at operational`` is the map's reported mode, the
+    least-damped of the low modes the N-link chain resolves
+    (:mod:`tbal.tethered.resolved_modes`), not the chain's top link mode.
 
     Parameters
     ----------
@@ -227,8 +231,9 @@ def _at(r: LinkCount, n: int) -> int:
 def link_count_summary() -> pd.DataFrame:
     """Per system: tether length, the links its roots need at the operational wind and in calm
     air, the rule's count and link length, whether the rule (at both winds) and the earlier rule
-    are within tolerance, and at both rules' counts the two map numbers at the operational wind: the
-    least longitudinal damping ratio and the lateral growth rate (:func:`r1_link_counts`).
+    are within tolerance, and at both rules' counts at the operational wind: the least
+    longitudinal damping ratio of all roots (the top link mode), the map's reported one (the
+    least-damped resolved mode) and the lateral growth rate (:func:`r1_link_counts`).
 
     Returns
     -------
@@ -240,6 +245,7 @@ def link_count_summary() -> pd.DataFrame:
         op, calm = r["operational"], r["calm"]
         old, new = _at(op, earlier_link_rule(s.tether_length_ft)), _at(op, s.n_links)
         lon, lat = op.least_damped_ratio["longitudinal"], op.max_real_1_s["lateral"]
+        rep = op.reported_ratio["longitudinal"]
         rows[name.removeprefix("r1_")] = {
             "tether length (ft)": s.tether_length_ft,
             "links needed, operational wind": op.links_needed,
@@ -252,6 +258,8 @@ def link_count_summary() -> pd.DataFrame:
             "links, earlier rule": op.counts[old],
             "earlier rule within tolerance": bool(op.deviation[old] <= 1.0),
             "least lon. ζ, earlier rule": lon[old], "least lon. ζ, rule": lon[new],
+            "reported lon. ζ, earlier rule": rep[old], "reported lon. ζ, rule": rep[new],
+            "reported lon. ζ, finest count": rep[-1],
             "lat. growth rate, earlier rule (1/s)": lat[old],
             "lat. growth rate, rule (1/s)": lat[new],
             "finest count": op.counts[-1], "finest count converged": op.resolved}
