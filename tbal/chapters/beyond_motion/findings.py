@@ -58,8 +58,8 @@ def map_summary(maps: dict[str, StabilityMap]) -> pd.DataFrame:
     """Per system: winds, the verdict of each motion, and at the operational wind (the map's
     point nearest it) the longitudinal least-damped resolved mode and the lateral divergence.
 
-    The verdicts take every root; ``lon. ζ at operational`` is the map's reported mode, the
-    least-damped of the low modes the N-link chain resolves
+    The verdicts take every root; ``lon. ζ at operational (resolved)`` is the map's reported
+    mode, the least-damped of the low modes the N-link chain resolves
     (:mod:`tbal.tethered.resolved_modes`), not the chain's top link mode.
 
     Parameters
@@ -80,7 +80,8 @@ def map_summary(maps: dict[str, StabilityMap]) -> pd.DataFrame:
             "operational wind (kt)": m.reference_wind_kt, "survival wind (kt)": m.survival_wind_kt,
             "lowest wind with equilibrium (kt)": min(solved) if solved else np.nan,
             "longitudinal": m.verdict("longitudinal"), "lateral": m.verdict("lateral"),
-            "lon. ζ at operational": p.longitudinal.damping_ratio if p.longitudinal else np.nan,
+            "lon. ζ at operational (resolved)":
+                p.longitudinal.damping_ratio if p.longitudinal else np.nan,
             "lat. time to double at operational (s)":
                 -p.lateral.time_to_half_s if p.lateral and not p.lateral.stable else np.nan,
         }
