@@ -20,6 +20,12 @@ roots below the highest of them — the balloon's swing on its tether, its pitch
 or yaw and roll (lateral), and the tether's first string mode — each of which has a limit as
 the chain approaches the cable (:mod:`tbal.tethered.link_count`).
 
+The fraction is an argument about string modes, and it is strict for a chain of very few
+links: on R3's three-link tether it leaves out the balloon's lateral roll mode, which lies just
+above it although its frequency and damping hardly change with the link count; with six links
+or more it is counted.  At R1's operational wind the R1 systems' chains (12 links or more)
+resolve their whole low band.
+
 :func:`reported_roots` marks the roots that are in the band and resolved.  Stability is a
 separate question: an unstable root anywhere makes the motion unstable, resolved or not.
 """

@@ -13,7 +13,7 @@ from tbal.tethered import resolved_modes as rm
 from tbal.tethered import stability_map as sm
 from tbal.tethered.equilibrium import equilibrium
 from tbal.tethered.linear import lateral, longitudinal
-from tbal.tethered.r1_geometry import r1_from_geometry
+from tbal.tethered.r1_geometry import r1_from_geometry, r1_system_names
 
 
 @pytest.fixture(scope="module")
@@ -139,3 +139,32 @@ def test_link_count_study_records_the_maps_reported_mode(bj):
     z = r.least_damped_ratio["longitudinal"]
     assert np.all(np.diff(z) < 0) and z[-1] < 0.5 * z[1]
     assert {"lon reported wn", "lat reported zeta"} <= set(r.to_frame())
+
+
+def test_the_fraction_is_strict_for_r3s_three_links():
+    """R3's balloon: its roll mode is left out on three links, counted on six, unchanged."""
+    from tbal.chapters.r3_flighttest import runs
+
+    s0 = runs.system(3, program_wind=True)
+    roll = {}
+    for n in (3, 6):
+        s, e = _operational(s0, n)
+        fm = lateral(s, e).first_modes()
+        i = fm.index[fm["label"].str.startswith("balloon roll")][0]
+        mask, _ = rm.reported_roots(fm["natural_frequency"].to_numpy(),
+                                    (fm["imag"] > 0).to_numpy())
+        roll[n] = (float(fm.loc[i, "natural_frequency"]), float(fm.loc[i, "damping_ratio"]),
+                   bool(mask[i]))
+    assert not roll[3][2] and roll[6][2]
+    assert_allclose(roll[3][:2], roll[6][:2], rtol=0.01)
+
+
+@pytest.mark.parametrize("name", r1_system_names())
+def test_r1_chains_resolve_their_whole_low_band(name):
+    system = r1_from_geometry(name).system
+    s, e = _operational(system, system.n_links)
+    for linear in (longitudinal, lateral):
+        fm = linear(s, e).first_modes()
+        w, osc = fm["natural_frequency"].to_numpy(), (fm["imag"] > 0).to_numpy()
+        mask, ok = rm.reported_roots(w, osc)
+        assert ok and np.array_equal(mask, rm.low_band(w, osc))
