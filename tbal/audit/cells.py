@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import re
 import sys
+import time
 from dataclasses import dataclass
 from importlib import resources
 
@@ -64,6 +65,8 @@ class Reads:
         The rows it returned.
     lazy : bool
         Whether its reads were tracked lazily (:func:`tbal.published.recording`).
+    seconds : float
+        How long it ran, from cold caches.
     """
 
     reproduction: str
@@ -72,6 +75,7 @@ class Reads:
     cells: frozenset
     rows: tuple
     lazy: bool = True
+    seconds: float = 0.0
 
 
 def clear_caches() -> None:
@@ -123,12 +127,14 @@ def _read(key: str, report: str, table: str, fn) -> Reads:
     # each noted as it leaves its table
     for lazy in (True, False):
         clear_caches()
+        start = time.perf_counter()
         try:
             with published.recording(lazy=lazy) as seen:
                 rows = tuple(fn())
                 for row in rows:  # the scorecard reads both values of every row
                     float(row.published), float(row.computed)
-            return Reads(key, report, table, frozenset(seen), rows, lazy)
+            return Reads(key, report, table, frozenset(seen), rows, lazy,
+                         time.perf_counter() - start)
         except TypeError:
             if not lazy:
                 raise

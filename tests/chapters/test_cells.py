@@ -16,7 +16,10 @@ published numbers tracked (:func:`tbal.published.recording`), and classifies eve
 
 from __future__ import annotations
 
+import os
+import pickle
 import random
+import time
 from contextlib import contextmanager
 
 import pytest
@@ -31,11 +34,37 @@ SMALL_TABLE = ("R1", "wind")
 SEED = 20240
 
 
-@pytest.fixture(scope="module")
-def classified():
+def _classify():
     scorecard.registered()
     runs = cells.reads()
     return runs, cells.classify(runs)
+
+
+@pytest.fixture(scope="module")
+def classified(tmp_path_factory, worker_id):
+    """The reads and the classes, computed once per session (one xdist worker computes
+    them while the other waits for the result)."""
+    if worker_id == "master":
+        return _classify()
+    root = tmp_path_factory.getbasetemp().parent
+    done, lock = root / "tbal-cells.pkl", root / "tbal-cells.lock"
+    try:
+        os.close(os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        deadline = time.monotonic() + 900
+        while not done.exists() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        value = pickle.loads(done.read_bytes()) if done.exists() else None
+        return value if value is not None else _classify()
+    try:
+        value = _classify()
+    except BaseException:
+        done.write_bytes(pickle.dumps(None))  # the waiting worker computes them itself
+        raise
+    part = done.with_suffix(".part")
+    part.write_bytes(pickle.dumps(value))
+    part.replace(done)
+    return value
 
 
 def test_every_number_has_a_class(classified):
@@ -97,9 +126,12 @@ def _sample(frame) -> list[tuple]:
 def test_a_one_percent_change_of_a_used_number_moves_a_row(classified):
     runs, frame = classified
     readers: dict[tuple, set[tuple[str, str]]] = {}
+    cost: dict[tuple[str, str], float] = {}
     for run in runs:
+        key = (run.report, run.table)
+        cost[key] = cost.get(key, 0.0) + run.seconds
         for cell in run.cells:
-            readers.setdefault(cell, set()).add((run.report, run.table))
+            readers.setdefault(cell, set()).add(key)
     small = frame[(frame["report"] == SMALL_TABLE[0]) & (frame["table"] == SMALL_TABLE[1])]
     assert len(small) and set(small["class"]) <= {"used", "scored"}, (
         f"{SMALL_TABLE}: choose a table whose numbers are all scored or used")
@@ -107,7 +139,7 @@ def test_a_one_percent_change_of_a_used_number_moves_a_row(classified):
     for cell in _sample(frame):
         moved = False
         with _changed(cell, STEP):
-            for report, table in sorted(readers[cell]):
+            for report, table in sorted(readers[cell], key=lambda k: (cost[k], k)):  # cheapest first
                 try:
                     bad = scorecard.regressions(scorecard.scorecard(report, table), report, table)
                 except (ValueError, KeyError, ZeroDivisionError):
