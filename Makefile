@@ -28,6 +28,11 @@ TBAL_HASH := _build/.tbal-hash
 # Agg for the unit tests itself).
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
+# Results that several processes of one run need (the classification of every transcribed
+# number, tbal.scorecard.cell_audit) are computed once per tbal source and kept here
+# (tbal.audit.stored): under nbval the scorecard page computes it, the unit tests read it.
+export TBAL_CACHE := $(CURDIR)/_build/cache
+
 .PHONY: book test unit notebooks browser bench clean venv static cache-check execute
 
 venv: $(STAMP)

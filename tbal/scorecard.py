@@ -103,6 +103,7 @@ __all__ = [
     "write_baseline",
     "calibrations",
     "cells",
+    "cell_audit",
 ]
 
 #: upper bound of the relative error for each status, in order.
@@ -518,8 +519,7 @@ def calibrations() -> pd.DataFrame:
 def cells() -> pd.DataFrame:
     """Every transcribed number with what the book does with it (:mod:`tbal.audit.cells`).
 
-    Runs each registered reproduction alone, from cold caches, noting the published numbers
-    it reads (several seconds; the result is kept until the caches are cleared).
+    The classes of :func:`cell_audit`.
 
     Returns
     -------
@@ -527,12 +527,39 @@ def cells() -> pd.DataFrame:
         :func:`tbal.audit.cells.classify`: one line per published number, with its class
         (``scored``, ``cross-checked``, ``shown-only``, ``used`` or ``none``).
     """
-    return _cells().copy()
+    return _cell_audit()[1].copy()
+
+
+def cell_audit() -> tuple[list, pd.DataFrame]:
+    """What each registered reproduction reads, and the class of every transcribed number.
+
+    Runs each registered reproduction alone, from cold caches, noting the published numbers
+    it reads (:func:`tbal.audit.cells.reads`; several seconds, and every cache of tbal is
+    cleared), then classifies them (:func:`tbal.audit.cells.classify`).  The result is kept
+    until the caches are cleared and, where ``$TBAL_CACHE`` is set, in a file keyed by the
+    hash of tbal's source (:mod:`tbal.audit.stored`), which later processes read instead.
+
+    Returns
+    -------
+    reads : list of tbal.audit.cells.Reads
+        One per registered reproduction, in registry order.
+    classes : pandas.DataFrame
+        As :func:`cells`.
+    """
+    runs, frame = _cell_audit()
+    return list(runs), frame.copy()
+
+
+def _audit_cells() -> tuple[tuple, pd.DataFrame]:
+    from .audit import cells as audit_cells
+
+    runs = tuple(audit_cells.reads())
+    return runs, audit_cells.classify(list(runs))
 
 
 @lru_cache(maxsize=1)
-def _cells() -> pd.DataFrame:
-    from .audit import cells as audit_cells
+def _cell_audit() -> tuple[tuple, pd.DataFrame]:
+    from .audit import stored
 
     _load_reproductions()
-    return audit_cells.classify(audit_cells.reads())
+    return stored.stored("cell-audit", _audit_cells)

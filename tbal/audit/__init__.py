@@ -13,11 +13,13 @@ what holds each transcribed number: scored, cross-     :mod:`.cells`
 checked, shown only or used
 the relations inside the reports between printed       :mod:`.crosschecks`
 numbers (``data/crosschecks.csv``)
+a result kept in a file between processes, keyed by     :mod:`.stored`
+the hash of tbal's source (``$TBAL_CACHE``)
 =====================================================  ==============================
 
 :mod:`tbal.scorecard` runs the rows that :mod:`tbal.chapters` registers here.
 """
 
-from . import calibrations, cells, comparison, coverage, crosschecks
+from . import calibrations, cells, comparison, coverage, crosschecks, stored
 
-__all__ = ["calibrations", "cells", "comparison", "coverage", "crosschecks"]
+__all__ = ["calibrations", "cells", "comparison", "coverage", "crosschecks", "stored"]

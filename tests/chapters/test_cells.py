@@ -1,6 +1,6 @@
 """Every transcribed number is held by a check: scored, cross-checked, shown only, or used.
 
-:func:`tbal.scorecard.cells` runs each reproduction alone, from cold caches, with the
+:func:`tbal.scorecard.cell_audit` runs each reproduction alone, from cold caches, with the
 published numbers tracked (:func:`tbal.published.recording`), and classifies every number of
 ``tbal/data/published`` (:mod:`tbal.audit.cells`).  The tests require that
 
@@ -16,10 +16,7 @@ published numbers tracked (:func:`tbal.published.recording`), and classifies eve
 
 from __future__ import annotations
 
-import os
-import pickle
 import random
-import time
 from contextlib import contextmanager
 
 import pytest
@@ -34,37 +31,11 @@ SMALL_TABLE = ("R1", "wind")
 SEED = 20240
 
 
-def _classify():
-    scorecard.registered()
-    runs = cells.reads()
-    return runs, cells.classify(runs)
-
-
 @pytest.fixture(scope="module")
-def classified(tmp_path_factory, worker_id):
-    """The reads and the classes, computed once per session (one xdist worker computes
-    them while the other waits for the result)."""
-    if worker_id == "master":
-        return _classify()
-    root = tmp_path_factory.getbasetemp().parent
-    done, lock = root / "tbal-cells.pkl", root / "tbal-cells.lock"
-    try:
-        os.close(os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
-    except FileExistsError:
-        deadline = time.monotonic() + 900
-        while not done.exists() and time.monotonic() < deadline:
-            time.sleep(0.2)
-        value = pickle.loads(done.read_bytes()) if done.exists() else None
-        return value if value is not None else _classify()
-    try:
-        value = _classify()
-    except BaseException:
-        done.write_bytes(pickle.dumps(None))  # the waiting worker computes them itself
-        raise
-    part = done.with_suffix(".part")
-    part.write_bytes(pickle.dumps(value))
-    part.replace(done)
-    return value
+def classified():
+    """The reads and the classes (computed once per source of tbal where ``$TBAL_CACHE`` is
+    set: ``make test`` classifies the numbers in the scorecard page under nbval)."""
+    return scorecard.cell_audit()
 
 
 def test_every_number_has_a_class(classified):
