@@ -47,6 +47,8 @@ CLASSES: tuple[str, ...] = ("scored", "cross-checked", "shown-only", "used", "no
 #: the columns of ``tbal/data/coverage/cells/shown_only.csv``.
 SHOWN_ONLY_COLUMNS: tuple[str, ...] = ("report", "table", "row", "column", "item", "reason")
 _KEY = ["report", "table", "row", "column"]
+#: the modules whose caches :func:`reads` keeps between reproductions (the files, as parsed).
+_PARSED = ("tbal.published",)
 
 
 @dataclass(frozen=True)
@@ -78,10 +80,16 @@ class Reads:
     seconds: float = 0.0
 
 
-def clear_caches() -> None:
-    """Clear every ``functools`` cache of the imported tbal modules (and of their classes)."""
+def clear_caches(keep: tuple[str, ...] = ()) -> None:
+    """Clear every ``functools`` cache of the imported tbal modules (and of their classes).
+
+    Parameters
+    ----------
+    keep : tuple of str, optional
+        Modules whose caches are kept (by their full names).
+    """
     for name, mod in list(sys.modules.items()):
-        if not (name == "tbal" or name.startswith("tbal.")):
+        if not (name == "tbal" or name.startswith("tbal.")) or name in keep:
             continue
         for value in list(vars(mod).values()):
             targets = [value] + (list(vars(value).values()) if isinstance(value, type) else [])
@@ -124,9 +132,10 @@ def reads(selection: list[str] | None = None) -> list[Reads]:
 def _read(key: str, report: str, table: str, fn) -> Reads:
     # lazily tracked numbers first (a number counts when computed with); code that gathers
     # them into arrays of Python objects before a NumPy function gets them as plain floats,
-    # each noted as it leaves its table
+    # each noted as it leaves its table.  The parsed tables of tbal.published are kept: they
+    # hold no tracked number (each is tracked as it is handed out) and no result of a model.
     for lazy in (True, False):
-        clear_caches()
+        clear_caches(keep=_PARSED)
         start = time.perf_counter()
         try:
             with published.recording(lazy=lazy) as seen:
