@@ -114,6 +114,8 @@ STATUS_LIMITS: tuple[tuple[str, float], ...] = (
     ("off", float("inf")),
 )
 _KEY = ["report", "table", "item"]
+#: the columns of a scorecard frame that :func:`check` compares with the baseline.
+_CARD_COLUMNS = ("report", "table", "item", "published", "computed", "status", "within")
 _RANK = {name: k for k, (name, _) in enumerate(STATUS_LIMITS)}
 
 
@@ -459,7 +461,8 @@ def regressions(card: pd.DataFrame, report: str | None = None, table: str | None
     return pd.DataFrame(problems, columns=[*_KEY, "problem"])
 
 
-def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
+def check(report: str | None = None, table: str | None = None,
+          card: pd.DataFrame | None = None) -> pd.DataFrame:
     """Raise if the selection's scorecard leaves its committed baseline.
 
     Parameters
@@ -468,6 +471,9 @@ def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
         Only this report.
     table : str, optional
         Only this table.
+    card : pandas.DataFrame, optional
+        The selection's scorecard as already computed (:func:`scorecard` of the same
+        ``report`` and ``table``), checked as it is; by default it is computed here.
 
     Returns
     -------
@@ -478,8 +484,14 @@ def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
     ------
     AssertionError
         Listing every row that moved, appeared, vanished or got worse.
+    ValueError
+        If ``card`` is not a scorecard frame.
     """
-    card = scorecard(report, table)
+    if card is None:
+        card = scorecard(report, table)
+    elif not isinstance(card, pd.DataFrame) or not set(_CARD_COLUMNS) <= set(card.columns):
+        raise ValueError(f"card must be a scorecard frame (tbal.scorecard.scorecard) with "
+                         f"columns {', '.join(_CARD_COLUMNS)}, got {type(card).__name__}")
     bad = regressions(card, report, table)
     if not bad.empty:
         lines = [f"{r.report} {r.table} {r.item}: {r.problem}" for r in bad.itertuples()]

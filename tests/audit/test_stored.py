@@ -109,3 +109,20 @@ def test_the_cell_audit_is_read_back_as_computed(monkeypatch, tmp_path):
         assert scorecard.cells().loc[0, "class"] == "used"
     finally:
         scorecard._cell_audit.cache_clear()
+
+
+def test_check_checks_the_card_it_is_given():
+    card = scorecard.scorecard("R1", "I")
+    assert scorecard.check("R1", "I", card=card) is card
+    moved = card.copy()
+    moved.loc[0, "computed"] = moved.loc[0, "computed"] * 1.01
+    with pytest.raises(AssertionError, match="left its baseline"):
+        scorecard.check("R1", "I", card=moved)
+    with pytest.raises(AssertionError, match="row vanished"):
+        scorecard.check("R1", "I", card=card.iloc[1:])
+
+
+@pytest.mark.parametrize("card", [[1, 2], pd.DataFrame({"report": ["R1"]})])
+def test_check_refuses_a_card_that_is_not_a_scorecard(card):
+    with pytest.raises(ValueError, match="card must be a scorecard frame"):
+        scorecard.check("R1", "I", card=card)

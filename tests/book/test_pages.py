@@ -104,7 +104,7 @@ def synthetic(monkeypatch):
         return card[keep].reset_index(drop=True)
 
     monkeypatch.setattr(scorecard, "scorecard", fake_scorecard)
-    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None: fake_scorecard(report, table))
+    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None, card=None: fake_scorecard(report, table))
     monkeypatch.setattr(calibrations, "CALIBRATIONS", dict(_FITS))
     return card
 
@@ -127,7 +127,7 @@ def real(monkeypatch, real_card):
         return real_card[keep].reset_index(drop=True)
 
     monkeypatch.setattr(scorecard, "scorecard", cached)
-    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None: cached(report, table))
+    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None, card=None: cached(report, table))
     return real_card
 
 
@@ -205,7 +205,7 @@ def test_calibrations_page_runs_with_no_calibration_declared(monkeypatch):
     scorecard.registered()
     card = _frame([Comparison("R1", "I", "a", 1.0, 1.0, "ft", 0.005)])
     monkeypatch.setattr(scorecard, "scorecard", lambda report=None, table=None: card)
-    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None: card)
+    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None, **_: card)
     monkeypatch.setattr(calibrations, "CALIBRATIONS", {})
     glued, outputs, _ = _run("calibrations", monkeypatch)
     assert glued["cal_count"] == 0.0 and glued["cal_held_out_rows"] == 0.0
@@ -233,7 +233,7 @@ def test_every_held_out_or_calibrated_row_names_a_declared_calibration(real_card
 
 
 def test_errata_page_lists_only_entries_that_change_a_printed_value(monkeypatch):
-    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None: None)
+    monkeypatch.setattr(scorecard, "check", lambda report=None, table=None, card=None: None)
     _, outputs, ns = _run("errata", monkeypatch)
     raw = pd.concat([pd.read_csv(p, dtype=str, keep_default_na=False)
                      for p in sorted((ROOT / "tbal" / "data" / "published").glob("*.csv"))])
