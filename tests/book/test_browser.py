@@ -201,6 +201,16 @@ _LISTS_PENDING = ("return document.querySelectorAll("
                   "'.tbal-longlist table[id]:not(.dataTable)').length;")
 
 
+#: the plots of a page that are not numbered figures with a caption
+_FIGURES = """
+return Array.from(document.querySelectorAll("main img")).filter((img) => {
+  if (!img.closest(".cell_output, .output")) return false;   // plots, not theme icons
+  const fig = img.closest("figure");
+  return !(fig && fig.querySelector("figcaption .caption-number"));
+}).map((img) => (img.getAttribute("alt") || img.getAttribute("src") || "").slice(0, 60));
+"""
+
+
 def _wait_for_lists(driver) -> int:
     """Wait until the page's interactive tables are drawn; return how many are still pending."""
     deadline = time.monotonic() + PAGE_TIMEOUT_S
@@ -224,7 +234,13 @@ def _open(driver, url: str) -> dict:
     info["mathjax"] = state
     info["lists_pending"] = pending
     info["console"] = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
+    info["bare_figures"] = driver.execute_script(_FIGURES)
     return info
+
+
+#: what :func:`test_page_renders` saw of each page, for the later tests of the same page
+#: (each page is opened once for both checks).
+_OPENED: dict[str, dict] = {}
 
 
 def _bare_title(title: str) -> str:
@@ -257,7 +273,7 @@ def _overflow_problems(info: dict) -> list[str]:
 @pytest.mark.parametrize("page", PAGES or ["(no build)"])
 def test_page_renders(server, driver, page):
     """Each page: no console error, images loaded, math typeset, a title, nothing too wide."""
-    info = _open(driver, server + page)
+    info = _OPENED[page] = _open(driver, server + page)
     problems = []
     problems += [f"console: {e['message']}" for e in info["console"]]
     problems += [f"image not loaded: {src}" for src, ok, w in info["images"] if not ok or w == 0]
@@ -279,20 +295,11 @@ def test_page_renders(server, driver, page):
     assert not problems, f"{page}:\n  " + "\n  ".join(problems)
 
 
-_FIGURES = """
-return Array.from(document.querySelectorAll("main img")).filter((img) => {
-  if (!img.closest(".cell_output, .output")) return false;   // plots, not theme icons
-  const fig = img.closest("figure");
-  return !(fig && fig.querySelector("figcaption .caption-number"));
-}).map((img) => (img.getAttribute("alt") || img.getAttribute("src") || "").slice(0, 60));
-"""
-
-
 @pytest.mark.parametrize("page", [p for p in PAGES if p.startswith("book/")] or ["(no build)"])
 def test_figures_have_numbered_captions(server, driver, page):
     """Every plot a chapter shows is a numbered figure with a caption."""
-    driver.get(server + page)
-    bare = driver.execute_script(_FIGURES)
+    info = _OPENED.pop(page, None) or _open(driver, server + page)
+    bare = info["bare_figures"]
     assert not bare, f"{page}: {len(bare)} figure(s) without a numbered caption: {bare}"
 
 
