@@ -28,6 +28,12 @@ TBAL_HASH := _build/.tbal-hash
 # Agg for the unit tests itself).
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
+# OpenBLAS (numpy's and scipy's) keeps its idle threads spinning for about 0.1 s after each
+# call; with two test workers or two kernels on the two cores, those spins take the cores
+# from the other process and small solves wait on them.  Idle threads sleep at once here
+# (the same threads split the same work, so every number is the same).
+export OPENBLAS_THREAD_TIMEOUT := 4
+
 # Results that several processes of one run need (the classification of every transcribed
 # number, tbal.scorecard.cell_audit) are computed once per tbal source and kept here
 # (tbal.audit.stored): under nbval the scorecard page computes it, the unit tests read it.
