@@ -11,12 +11,17 @@ Each benchmark runs one Makefile target in the repository, as a developer does:
 * ``bench_browser`` — ``make browser``: the headless-Chromium check of every page.
 
 ``make test`` runs the unit and browser tests side by side, so its time is less than the
-sum of the parts.  These runs write ``_build/`` as ``make test`` does.
+sum of the parts.  These runs write ``_build/`` as ``make test`` does.  ``make test`` and
+``make notebooks`` start without the results kept in ``_build/cache`` (``$TBAL_CACHE``,
+:mod:`tbal.audit.stored`), as after a change to tbal: the scorecard page then classifies
+the transcribed numbers again, and the unit tests timed after it read that result, as they
+do in ``make test``.
 """
 
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -27,7 +32,9 @@ BASELINES = {name: "bench_make_test" for name in
              ("bench_notebooks", "bench_book_from_nbval", "bench_unit", "bench_browser")}
 
 
-def _make(target: str) -> None:
+def _make(target: str, fresh: bool = False) -> None:
+    if fresh:  # as after a change to tbal: nothing kept from an earlier run
+        shutil.rmtree(ROOT / "_build" / "cache", ignore_errors=True)
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     proc = subprocess.run(["make", target], cwd=ROOT, env=env, capture_output=True, text=True)
     if proc.returncode != 0:
@@ -37,12 +44,12 @@ def _make(target: str) -> None:
 
 def bench_make_test() -> None:
     """The whole ``make test``."""
-    _make("test")
+    _make("test", fresh=True)
 
 
 def bench_notebooks() -> None:
     """Every chapter through nbval (``make notebooks``)."""
-    _make("notebooks")
+    _make("notebooks", fresh=True)
 
 
 def bench_book_from_nbval() -> None:
