@@ -40,8 +40,11 @@ def test_a_chapter_covers_its_own_report(all_items):
 def test_scored_items_have_scorecard_rows(all_items):
     from tbal import scorecard
 
-    card = scorecard.scorecard()
-    tables = set(zip(card["report"], card["table"].astype(str)))
+    # the committed baseline's rows: the scorecard's own, since any row that vanishes or
+    # appears fails scorecard.check (run on every report by the scorecard page under nbval)
+    card = scorecard.baseline()
+    registered = set(zip(scorecard.registered()["report"], scorecard.registered()["table"]))
+    tables = set(zip(card["report"], card["table"].astype(str))) & registered
     for row in all_items[all_items["status"] == "scored"].itertuples():
         for table in row.where.split(";"):
             assert (row.report, table.strip()) in tables, (row.chapter, row.item, table)
