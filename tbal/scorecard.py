@@ -103,6 +103,7 @@ __all__ = [
     "write_baseline",
     "calibrations",
     "cells",
+    "cell_audit",
 ]
 
 #: upper bound of the relative error for each status, in order.
@@ -113,6 +114,8 @@ STATUS_LIMITS: tuple[tuple[str, float], ...] = (
     ("off", float("inf")),
 )
 _KEY = ["report", "table", "item"]
+#: the columns of a scorecard frame that :func:`check` compares with the baseline.
+_CARD_COLUMNS = ("report", "table", "item", "published", "computed", "status", "within")
 _RANK = {name: k for k, (name, _) in enumerate(STATUS_LIMITS)}
 
 
@@ -458,7 +461,8 @@ def regressions(card: pd.DataFrame, report: str | None = None, table: str | None
     return pd.DataFrame(problems, columns=[*_KEY, "problem"])
 
 
-def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
+def check(report: str | None = None, table: str | None = None,
+          card: pd.DataFrame | None = None) -> pd.DataFrame:
     """Raise if the selection's scorecard leaves its committed baseline.
 
     Parameters
@@ -467,6 +471,9 @@ def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
         Only this report.
     table : str, optional
         Only this table.
+    card : pandas.DataFrame, optional
+        The selection's scorecard as already computed (:func:`scorecard` of the same
+        ``report`` and ``table``), checked as it is; by default it is computed here.
 
     Returns
     -------
@@ -477,8 +484,14 @@ def check(report: str | None = None, table: str | None = None) -> pd.DataFrame:
     ------
     AssertionError
         Listing every row that moved, appeared, vanished or got worse.
+    ValueError
+        If ``card`` is not a scorecard frame.
     """
-    card = scorecard(report, table)
+    if card is None:
+        card = scorecard(report, table)
+    elif not isinstance(card, pd.DataFrame) or not set(_CARD_COLUMNS) <= set(card.columns):
+        raise ValueError(f"card must be a scorecard frame (tbal.scorecard.scorecard) with "
+                         f"columns {', '.join(_CARD_COLUMNS)}, got {type(card).__name__}")
     bad = regressions(card, report, table)
     if not bad.empty:
         lines = [f"{r.report} {r.table} {r.item}: {r.problem}" for r in bad.itertuples()]
@@ -518,8 +531,7 @@ def calibrations() -> pd.DataFrame:
 def cells() -> pd.DataFrame:
     """Every transcribed number with what the book does with it (:mod:`tbal.audit.cells`).
 
-    Runs each registered reproduction alone, from cold caches, noting the published numbers
-    it reads (several seconds; the result is kept until the caches are cleared).
+    The classes of :func:`cell_audit`.
 
     Returns
     -------
@@ -527,12 +539,39 @@ def cells() -> pd.DataFrame:
         :func:`tbal.audit.cells.classify`: one line per published number, with its class
         (``scored``, ``cross-checked``, ``shown-only``, ``used`` or ``none``).
     """
-    return _cells().copy()
+    return _cell_audit()[1].copy()
+
+
+def cell_audit() -> tuple[list, pd.DataFrame]:
+    """What each registered reproduction reads, and the class of every transcribed number.
+
+    Runs each registered reproduction alone, from cold caches, noting the published numbers
+    it reads (:func:`tbal.audit.cells.reads`; several seconds, and every cache of tbal is
+    cleared), then classifies them (:func:`tbal.audit.cells.classify`).  The result is kept
+    until the caches are cleared and, where ``$TBAL_CACHE`` is set, in a file keyed by the
+    hash of tbal's source (:mod:`tbal.audit.stored`), which later processes read instead.
+
+    Returns
+    -------
+    reads : list of tbal.audit.cells.Reads
+        One per registered reproduction, in registry order.
+    classes : pandas.DataFrame
+        As :func:`cells`.
+    """
+    runs, frame = _cell_audit()
+    return list(runs), frame.copy()
+
+
+def _audit_cells() -> tuple[tuple, pd.DataFrame]:
+    from .audit import cells as audit_cells
+
+    runs = tuple(audit_cells.reads())
+    return runs, audit_cells.classify(list(runs))
 
 
 @lru_cache(maxsize=1)
-def _cells() -> pd.DataFrame:
-    from .audit import cells as audit_cells
+def _cell_audit() -> tuple[tuple, pd.DataFrame]:
+    from .audit import stored
 
     _load_reproductions()
-    return audit_cells.classify(audit_cells.reads())
+    return stored.stored("cell-audit", _audit_cells)

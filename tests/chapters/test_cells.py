@@ -1,6 +1,6 @@
 """Every transcribed number is held by a check: scored, cross-checked, shown only, or used.
 
-:func:`tbal.scorecard.cells` runs each reproduction alone, from cold caches, with the
+:func:`tbal.scorecard.cell_audit` runs each reproduction alone, from cold caches, with the
 published numbers tracked (:func:`tbal.published.recording`), and classifies every number of
 ``tbal/data/published`` (:mod:`tbal.audit.cells`).  The tests require that
 
@@ -33,9 +33,9 @@ SEED = 20240
 
 @pytest.fixture(scope="module")
 def classified():
-    scorecard.registered()
-    runs = cells.reads()
-    return runs, cells.classify(runs)
+    """The reads and the classes (computed once per source of tbal where ``$TBAL_CACHE`` is
+    set: ``make test`` classifies the numbers in the scorecard page under nbval)."""
+    return scorecard.cell_audit()
 
 
 def test_every_number_has_a_class(classified):
@@ -97,9 +97,12 @@ def _sample(frame) -> list[tuple]:
 def test_a_one_percent_change_of_a_used_number_moves_a_row(classified):
     runs, frame = classified
     readers: dict[tuple, set[tuple[str, str]]] = {}
+    cost: dict[tuple[str, str], float] = {}
     for run in runs:
+        key = (run.report, run.table)
+        cost[key] = cost.get(key, 0.0) + run.seconds
         for cell in run.cells:
-            readers.setdefault(cell, set()).add((run.report, run.table))
+            readers.setdefault(cell, set()).add(key)
     small = frame[(frame["report"] == SMALL_TABLE[0]) & (frame["table"] == SMALL_TABLE[1])]
     assert len(small) and set(small["class"]) <= {"used", "scored"}, (
         f"{SMALL_TABLE}: choose a table whose numbers are all scored or used")
@@ -107,7 +110,7 @@ def test_a_one_percent_change_of_a_used_number_moves_a_row(classified):
     for cell in _sample(frame):
         moved = False
         with _changed(cell, STEP):
-            for report, table in sorted(readers[cell]):
+            for report, table in sorted(readers[cell], key=lambda k: (cost[k], k)):  # cheapest first
                 try:
                     bad = scorecard.regressions(scorecard.scorecard(report, table), report, table)
                 except (ValueError, KeyError, ZeroDivisionError):
