@@ -10,7 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..validation import check_array, check_positive
+from ..validation import check_array
+from .limits import GUST_RAMP_MIN, GUST_SPEED_MAX, GUST_TIME_MAX
 
 __all__ = ["GustPulse", "gust_pulse", "gust_pulse_rate", "pulse_spectra"]
 
@@ -22,19 +23,22 @@ class GustPulse:
     The gust holds ``vorig`` until ``tdelay``, rises linearly to ``vpeak`` in
     ``trise``, holds it for ``width``, falls back in ``tfall`` and repeats every
     ``trepeat`` (all times in s; velocities in any one unit, ft/s in this module).
+    The ranges span every real gust with room to spare (reasons in
+    :mod:`tbal.highalt.limits`): velocities within ±1,000 ft/s, times up to 10⁶ s,
+    ramps of at least 1 μs.
 
     Parameters
     ----------
     vorig, vpeak : float
-        Base and peak gust velocity.
+        Base and peak gust velocity, ft/s, in [-1000, 1000].
     tdelay : float
-        Delay before the first pulse, s (≥ 0).
+        Delay before the first pulse, s, in [0, 1e6].
     trise, tfall : float
-        Rise and fall times, s (> 0).
+        Rise and fall times, s, in [1e-6, 1e6].
     width : float
-        Time at ``vpeak``, s (≥ 0).
+        Time at ``vpeak``, s, in [0, 1e6].
     trepeat : float
-        Period, s (≥ trise + width + tfall).
+        Period, s, in [trise + width + tfall, max(1e6, trise + width + tfall)].
     """
 
     vorig: float
@@ -46,13 +50,14 @@ class GustPulse:
     trepeat: float
 
     def __post_init__(self) -> None:
-        check_array(self.vorig, "vorig")
-        check_array(self.vpeak, "vpeak")
-        check_array(self.tdelay, "tdelay", 0.0, unit="s")
-        check_positive(self.trise, "trise", "s")
-        check_array(self.width, "width", 0.0, unit="s")
-        check_positive(self.tfall, "tfall", "s")
-        check_array(self.trepeat, "trepeat", self.trise + self.width + self.tfall, unit="s")
+        for name in ("vorig", "vpeak"):
+            check_array(getattr(self, name), name, -GUST_SPEED_MAX, GUST_SPEED_MAX, unit="ft/s")
+        for name in ("trise", "tfall"):
+            check_array(getattr(self, name), name, GUST_RAMP_MIN, GUST_TIME_MAX, unit="s")
+        for name in ("tdelay", "width"):
+            check_array(getattr(self, name), name, 0.0, GUST_TIME_MAX, unit="s")
+        check_array(self.trepeat, "trepeat", self.trise + self.width + self.tfall,
+                    max(GUST_TIME_MAX, self.trise + self.width + self.tfall), unit="s")
 
     def velocity(self, t: np.ndarray | float) -> np.ndarray | float:
         """Gust velocity; see :func:`gust_pulse`.
@@ -124,7 +129,7 @@ def gust_pulse(t, vorig: float, vpeak: float, tdelay: float, trise: float, width
     t : float or array_like
         Time, s.
     vorig, vpeak : float
-        Base and peak velocity (any unit; the result has the same unit).
+        Base and peak velocity (any unit, within ±1000; the result has the same unit).
     tdelay : float
         Delay before the first pulse, s.
     trise : float

@@ -16,14 +16,14 @@ from dataclasses import dataclass, fields, replace
 from typing import Literal
 
 import control
-import numpy as np
 import pandas as pd
 
-from ..validation import check_array, check_positive
+from ..validation import check_array
 from . import buoyancy, modal, spin
 from . import response as _response
 from .gust_cases import gust_case
 from .gusts import GustPulse
+from .limits import check_system_field
 from .matrices import (COORDINATES, GUST_INPUTS, PlaneMatrices, check_gust_moment,
                        check_plane, chain_positions, pendulation_matrices,
                        spin_bounce_matrices)
@@ -31,12 +31,6 @@ from .modal import ModalResult
 from .response import Response
 
 __all__ = ["LinkedBalloonSystem", "FIELD_UNITS"]
-
-_POSITIVE = ("m0", "m1", "m2", "m3", "r1", "r2", "r3", "g", "V_b", "D", "rho_a", "mu_a", "mu_h",
-             "P0")
-_NONNEGATIVE = ("m0_star", "I11_1", "I22_1", "I33_1", "I11_star", "I22_star", "I33_star",
-                "I33_2", "I11_3", "I22_3", "I33_3", "rho_h", "alpha", "k2", "k3", "c1", "c2",
-                "c3", "C1_0", "C2_0", "C3_0", "K0")
 
 #: unit of each :class:`LinkedBalloonSystem` field (inertias not listed are slug·ft²).
 FIELD_UNITS: dict[str, str] = {
@@ -60,55 +54,60 @@ class LinkedBalloonSystem:
 
     Every field is a symbol of R4's Table 1 (US customary units); fields R4 does
     not print (``I33_2``, ``k3``, ``P0``, ``gamma_h``) are documented in
-    :func:`tbal.highalt.lacate`.
+    :func:`tbal.highalt.lacate`.  Each field must lie in its range of
+    :data:`tbal.highalt.limits.SYSTEM_LIMITS`, which spans every balloon train that exists
+    with orders of magnitude to spare (the module gives the reason for each bound); a value
+    outside is refused with a ``ValueError`` naming the field, its range and unit.
 
     Parameters
     ----------
     m0 : float
-        Balloon shell and gas mass, slug (> 0).
+        Balloon shell and gas mass, slug, in [1e-6, 1e6].
     m0_star : float
-        Apparent (added) mass of the balloon, slug (≥ 0).
+        Apparent (added) mass of the balloon, slug, in [0, 1e6].
     m1, m2, m3 : float
-        Masses at the lower ends of links 1, 2, 3, slug (> 0); ``m3`` is the platform.
+        Masses at the lower ends of links 1, 2, 3, slug, in [1e-6, 1e6]; ``m3`` is the
+        platform.
     r1, r2, r3 : float
-        Link lengths, ft (> 0): balloon centre of mass to ``m1``, ``m1`` to ``m2``,
+        Link lengths, ft, in [1e-3, 1e5]: balloon centre of mass to ``m1``, ``m1`` to ``m2``,
         ``m2`` to ``m3``.
     I11_1, I22_1, I33_1 : float
-        Balloon principal moments of inertia, slug·ft² (≥ 0).
+        Balloon principal moments of inertia, slug·ft², in [0, 1e12] (as every inertia).
     I11_star, I22_star, I33_star : float
-        Apparent (added) moments of inertia of the balloon, slug·ft² (≥ 0).
+        Apparent (added) moments of inertia of the balloon, slug·ft².
     I33_2 : float
-        Torsional inertia of the suspension link, slug·ft² (≥ 0).
+        Torsional inertia of the suspension link, slug·ft².
     I11_3, I22_3, I33_3 : float
-        Platform moments of inertia, slug·ft² (≥ 0).
+        Platform moments of inertia, slug·ft².
     eps1, eps2, eps3 : float
-        Position of the centre of buoyancy relative to the balloon centre of mass, ft;
-        ``eps3`` measured downward along the balloon axis (eq. 6).
+        Position of the centre of buoyancy relative to the balloon centre of mass, ft,
+        in [-1e5, 1e5]; ``eps3`` measured downward along the balloon axis (eq. 6).
     g : float
-        Gravity at float altitude, ft/s² (> 0).
+        Gravity at float altitude, ft/s², in [0.1, 1000].
     V_b : float
-        Balloon volume, ft³ (> 0).
+        Balloon volume, ft³, in [1e-6, 1e10].
     D : float
-        Diameter of the sphere of volume ``V_b``, ft (> 0).
+        Diameter of the sphere of volume ``V_b``, ft, in [1e-3, 1e5].
     rho_a, rho_h : float
-        Air and helium density at float, slug/ft³ (> 0, ≥ 0).
+        Air and helium density at float, slug/ft³, in [1e-12, 1] and [0, 1].
     mu_a, mu_h : float
-        Air and helium dynamic viscosity, slug/(ft·s) (> 0).
+        Air and helium dynamic viscosity, slug/(ft·s), in [1e-10, 1e-3].
     alpha : float
-        Spin-damping constant of eq. 11 (≥ 0).
+        Spin-damping constant of eq. 11, in [0, 1000].
     k2, k3 : float
-        Torsional stiffness of the suspension and platform connectors, lb·ft/rad (≥ 0).
+        Torsional stiffness of the suspension and platform connectors, lb·ft/rad, in
+        [0, 1e12].
     c1, c2, c3 : float
         Torsional damping of the balloon (aerodynamic), suspension and platform
-        connectors, lb·ft·s/rad (≥ 0).
+        connectors, lb·ft·s/rad, 0 or in [1e-6, 1e8].
     C1_0, C2_0, C3_0 : float
-        Translational damping of the balloon along x1, x2, x3, lb·s/ft (≥ 0).
+        Translational damping of the balloon along x1, x2, x3, lb·s/ft, in [0, 1e8].
     K0 : float
-        Buoyancy spring of eq. 6, lb/ft (≥ 0).
+        Buoyancy spring of eq. 6, lb/ft, in [0, 1e8].
     P0 : float
-        Air pressure at float, lb/ft² (> 0).
+        Air pressure at float, lb/ft², in [1e-6, 1e6].
     gamma_h : float
-        Ratio of specific heats of the lifting gas (> 1).
+        Ratio of specific heats of the lifting gas, in (1, 1.7].
     """
 
     m0: float
@@ -154,18 +153,7 @@ class LinkedBalloonSystem:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            v = getattr(self, f.name)
-            if f.name in _POSITIVE:
-                check_positive(v, f.name, _unit(f.name))
-            elif f.name in _NONNEGATIVE:
-                check_array(v, f.name, 0.0, unit=_unit(f.name))
-            elif f.name == "gamma_h":
-                check_array(v, f.name, 1.0, lo_open=True)
-            else:
-                check_array(v, f.name, unit=_unit(f.name))
-            if np.ndim(v) != 0:
-                raise ValueError(f"{f.name} must be a scalar; got shape {np.shape(v)}")
-            object.__setattr__(self, f.name, float(v))
+            object.__setattr__(self, f.name, check_system_field(f.name, getattr(self, f.name)))
 
     # ------------------------------------------------------------------ basics
     def replace(self, **changes: float) -> "LinkedBalloonSystem":
@@ -394,7 +382,8 @@ class LinkedBalloonSystem:
             If the plane is statically unstable (e.g. ``eps3 σ0 > r1 σ1``).
         """
         hint = (f"; for pendulation eps3 must stay below r1 σ1 / σ0 = "
-                f"{self.r1 * self.sigma(1) / self.sigma(0):.4g} ft")
+                f"{self.r1 * self.sigma(1) / self.sigma(0):.4g} ft (σ0 = m0 + m1 + m2 + m3, "
+                "σ1 = m1 + m2 + m3)")
         return modal.solve_modes(self.matrices(plane), hint)
 
     def modal_analysis(self, plane: int) -> pd.DataFrame:

@@ -355,6 +355,7 @@ def test_the_declared_unused_r4_fields_are_exactly_those_without_effect():
 
     from tbal import highalt
     from tbal.cli.dynamics import R4_MODAL_UNUSED
+    from tbal.highalt.limits import SYSTEM_LIMITS
 
     base_sys = highalt.lacate()
     base = {p: base_sys.modal_analysis(p).to_numpy(dtype=float, na_value=np.nan) for p in (1, 2, 3)}
@@ -362,7 +363,10 @@ def test_the_declared_unused_r4_fields_are_exactly_those_without_effect():
     for f in dataclasses.fields(base_sys):
         v = getattr(base_sys, f.name)
         try:
-            other = base_sys.replace(**{f.name: 1.37 * v if v else 0.5})
+            new = 1.37 * v if v else 0.5
+            if new > SYSTEM_LIMITS[f.name].hi:  # gamma_h: stay below the largest ratio of a gas
+                new = v / 1.37
+            other = base_sys.replace(**{f.name: new})
             same = all(
                 np.array_equal(other.modal_analysis(p).to_numpy(dtype=float, na_value=np.nan),
                                base[p], equal_nan=True)
