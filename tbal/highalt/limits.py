@@ -175,7 +175,8 @@ def check_system_field(name: str, value: float) -> float:
     try:
         check_array(v, name, lim.lo, lim.hi, lo_open=lim.lo_open, unit=lim.unit)
     except ValueError as exc:
-        zero = "0 or " if lim.zero_ok else ""
-        msg = str(exc).replace(" must lie in ", f" must be {zero}in ", 1)
+        msg = str(exc)
+        if lim.zero_ok:
+            msg = msg.replace(" must lie in ", " must be 0 or lie in ", 1)
         raise ValueError(f"{msg} ({lim.reason})") from None
     return v

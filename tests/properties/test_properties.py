@@ -18,6 +18,7 @@ from numpy.testing import assert_allclose
 
 from tbal import atmosphere, highalt, tethered
 from tbal.decks import loading as cases
+from tbal.highalt.limits import SYSTEM_LIMITS
 from tbal.units import FT_M
 
 FAST = settings(max_examples=25, deadline=2000, derandomize=True,
@@ -190,16 +191,15 @@ def test_r4_modal_analysis_refused_only_for_a_statically_unstable_plane(field, f
 @given(field=st.sampled_from(_SCALABLE), value=ANY_FLOAT)
 def test_r4_fields_refused_naming_the_field(field, value):
     base = highalt.lacate()
-    # masses and lengths > 0, inertias, stiffnesses and K(0) ≥ 0, the offset eps3 any
-    positive = field in ("m0", "m1", "m2", "m3", "r1", "r2", "r3")
-    if not np.isfinite(value) or (value <= 0.0 if positive else value < 0.0 and field != "eps3"):
+    # each field's physical range (tbal.highalt.limits); none of these fields is a damper,
+    # the only kind that also takes 0 below its range
+    lim = SYSTEM_LIMITS[field]
+    if not (np.isfinite(value) and lim.lo <= value <= lim.hi):
         with pytest.raises(ValueError, match=rf"^{field} must (lie in|be finite)"):
             base.replace(**{field: value})
         return
     system = base.replace(**{field: value})
     assert getattr(system, field) == value
-    if abs(value) > 1e50:  # the matrices' products of such fields overflow: not modelled
-        return
     try:  # an accepted value may still leave no modal analysis: refused naming the plane
         table = system.modal_analysis(1)
     except ValueError as exc:
