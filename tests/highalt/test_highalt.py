@@ -1,6 +1,5 @@
 """Tests of tbal.highalt: R4's generalized balloon-train model (LACATE)."""
 
-import warnings
 
 import control
 import numpy as np
@@ -207,14 +206,14 @@ def test_modes_orthogonal(sys, plane):
 
 
 def _damp(ss):
-    with np.errstate(divide="ignore", invalid="ignore"), warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        wn, _, poles = control.damp(ss, doprint=False)
+    # the poles straight from python-control; control.damp would divide their real parts
+    # by |pole| and warn for the rigid drift (a double pole at 0 without translational damping)
+    poles = ss.poles()
     return np.sort(np.abs(poles)), poles
 
 
 @pytest.mark.parametrize("plane", [1, 2, 3])
-def test_control_damp_agrees_with_modal_analysis(sys, plane):
+def test_control_poles_agree_with_modal_analysis(sys, plane):
     wn, poles = _damp(sys.state_space(plane))
     assert_allclose(np.abs(poles.real), 0, atol=1e-6)
     expected = np.sort(np.repeat(sys.modes(plane).frequencies, 2))
