@@ -12,6 +12,15 @@ analysis; it is an input, as a fraction of the hull length (for the Vee, of one
 hull's length along the centre line), aft of the bow and below the axis.  By
 default the envelope-surface centroid on the axis of :func:`tbal.mass.mass_characteristics`
 is used.
+
+The hull volumes are held to :data:`VOLUME_RANGE_FT3`, 1 to 10⁹ ft³.  Below a cubic foot
+no R1 shape is a balloon: such a hull is about 2 ft long, lifts a few hundredths of a pound
+and its weight analysis still carries tens of pounds of fixed equipment (the curves of
+Figs 25-30 start at 25,000 ft³, R1's sizing at 5,000 ft³).  Above 10⁹ ft³ lies no balloon:
+that is about 15 times the largest balloons flown (6 × 10⁷ ft³) and 140 times the
+Hindenburg.  Far outside, the weight analysis overflows (its terms grow faster than the
+volume; from about 10¹⁴⁰ ft³) and the inertias, which scale as V^(5/3), underflow to zero
+below about 10⁻¹⁹⁰ ft³.
 """
 
 from __future__ import annotations
@@ -29,7 +38,10 @@ from .characteristics import MassCharacteristics, mass_characteristics
 from ..validation import check_array
 from ..weights import OPERATING_TIME_HR, balloon_weight
 
-__all__ = ["MassSweep", "mass_characteristics_sweep"]
+__all__ = ["MassSweep", "VOLUME_RANGE_FT3", "mass_characteristics_sweep"]
+
+#: hull volumes a sweep accepts, ft³ (the reasons are in the module docstring).
+VOLUME_RANGE_FT3: tuple[float, float] = (1.0, 1e9)
 
 
 @dataclass(frozen=True)
@@ -103,7 +115,9 @@ def mass_characteristics_sweep(
     shape : str or BalloonShape
         R1 shape (see :func:`tbal.balloon.shapes.get`).
     volumes_ft3 : array_like
-        Hull volumes, ft³ (both hulls of the Vee), each > 0; one-dimensional.
+        Hull volumes, ft³ (both hulls of the Vee), each in [1, 1e9] (:data:`VOLUME_RANGE_FT3`:
+        from the smallest hull that is a balloon to 15 times the largest balloon flown);
+        one-dimensional.
     altitude_ft : float
         Design altitude, ft, in [0, 60,000] (range of the weight analysis).
     payload_lb : float
@@ -127,12 +141,16 @@ def mass_characteristics_sweep(
     Raises
     ------
     ValueError
-        For an empty or non-positive volume array, an altitude outside
+        For an empty volume array or a volume outside [1, 1e9] ft³, an altitude outside
         [0, 60,000] ft, a negative payload, only one of the two CG fractions,
         or a CG fraction outside [0, 1] aft / [-0.5, 0.5] below.
     """
     shp = shapes.get(shape)
-    vol = check_array(volumes_ft3, "volumes_ft3", 0.0, np.inf, lo_open=True, hi_open=True, unit="ft³")
+    try:
+        vol = check_array(volumes_ft3, "volumes_ft3", *VOLUME_RANGE_FT3, unit="ft³")
+    except ValueError as exc:
+        raise ValueError(f"{exc} (from the smallest hull that is a balloon to 15 times the "
+                         "largest balloon flown)") from None
     if vol.ndim != 1 or vol.size == 0:
         raise ValueError(f"volumes_ft3 must be a non-empty one-dimensional array; got shape {vol.shape}")
     h = float(check_array(altitude_ft, "altitude_ft", 0.0, 60_000.0, unit="ft"))

@@ -75,8 +75,8 @@ from hypothesis import strategies as st  # noqa: E402
 @example(v=1e5, h=10_000.0, pay=-1.0, shape="gac1649_thin")
 def test_sweep_refuses_bad_inputs_by_name_and_is_finite_otherwise(v, h, pay, shape):
     volumes = [v, 2.0 * v if np.isfinite(v) else v]
-    # checked in this order: the volumes, the altitude (0 to 60,000 ft), the payload
-    if not (np.isfinite(v) and v > 0.0):
+    # checked in this order: the volumes (1 to 1e9 ft³), the altitude (0 to 60,000 ft), the payload
+    if not (np.isfinite(v) and 1.0 <= v <= 0.5e9):
         match = r"^volumes_ft3 must "
     elif not 0.0 <= h <= 60_000.0:
         match = r"^altitude_ft must lie in \[0, 60000\] ft"
