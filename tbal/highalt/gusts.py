@@ -56,8 +56,12 @@ class GustPulse:
             check_array(getattr(self, name), name, GUST_RAMP_MIN, GUST_TIME_MAX, unit="s")
         for name in ("tdelay", "width"):
             check_array(getattr(self, name), name, 0.0, GUST_TIME_MAX, unit="s")
-        check_array(self.trepeat, "trepeat", self.trise + self.width + self.tfall,
-                    max(GUST_TIME_MAX, self.trise + self.width + self.tfall), unit="s")
+        pulse = self.trise + self.width + self.tfall
+        try:
+            check_array(self.trepeat, "trepeat", pulse, max(GUST_TIME_MAX, pulse), unit="s")
+        except ValueError as exc:
+            raise ValueError(f"{exc} (a period holds one pulse, trise + width + tfall = "
+                             f"{pulse:g} s, and at most {GUST_TIME_MAX:g} s)") from None
 
     def velocity(self, t: np.ndarray | float) -> np.ndarray | float:
         """Gust velocity; see :func:`gust_pulse`.
