@@ -10,7 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from .. import atmosphere
-from ..validation import check_array, check_positive
+from ..validation import check_positive
+from .limits import (ADDED_MASS_COEFFICIENT, SYSTEM_LIMITS, TRAIN_MASS, Limit,
+                     check_limit)
 
 __all__ = ["equivalent_diameter", "apparent_mass", "buoyancy_spring", "bounce_period",
            "helium_density"]
@@ -22,14 +24,14 @@ def equivalent_diameter(V_b: float) -> float:
     Parameters
     ----------
     V_b : float
-        Balloon volume, ft³ (> 0).
+        Balloon volume, ft³, in [1e-6, 1e10] (:data:`tbal.highalt.limits.SYSTEM_LIMITS`).
 
     Returns
     -------
     float
         D, ft.
     """
-    V_b = float(check_positive(V_b, "V_b", "ft³"))
+    V_b = float(check_limit(V_b, "V_b", SYSTEM_LIMITS["V_b"]))
     return float((6.0 * V_b / np.pi) ** (1.0 / 3.0))
 
 
@@ -39,20 +41,20 @@ def apparent_mass(rho_a: float, V_b: float, k: float = 0.5) -> float:
     Parameters
     ----------
     rho_a : float
-        Air density, slug/ft³ (> 0).
+        Air density, slug/ft³, in [1e-12, 1].
     V_b : float
-        Balloon volume, ft³ (> 0).
+        Balloon volume, ft³, in [1e-6, 1e10].
     k : float
-        Added-mass coefficient of the balloon shape (1/2 for a sphere), ≥ 0.
+        Added-mass coefficient of the balloon shape (1/2 for a sphere), in [0, 100].
 
     Returns
     -------
     float
         m0*, slug.
     """
-    k = float(check_array(k, "k", 0.0))
-    return k * float(check_positive(rho_a, "rho_a", "slug/ft³")) * float(
-        check_positive(V_b, "V_b", "ft³"))
+    k = float(check_limit(k, "k", ADDED_MASS_COEFFICIENT))
+    return k * float(check_limit(rho_a, "rho_a", SYSTEM_LIMITS["rho_a"])) * float(
+        check_limit(V_b, "V_b", SYSTEM_LIMITS["V_b"]))
 
 
 def buoyancy_spring(V_b: float, g: float, rho_a: float, P0: float,
@@ -64,26 +66,30 @@ def buoyancy_spring(V_b: float, g: float, rho_a: float, P0: float,
     Parameters
     ----------
     V_b : float
-        Balloon volume, ft³ (> 0).
+        Balloon volume, ft³, in [1e-6, 1e10].
     g : float
-        Gravity, ft/s² (> 0).
+        Gravity, ft/s², in [0.1, 1000].
     rho_a : float
-        Air density, slug/ft³ (> 0).
+        Air density, slug/ft³, in [1e-12, 1].
     P0 : float
-        Air pressure at float, lb/ft² (> 0).
+        Air pressure at float, lb/ft², in [1e-6, 1e6].
     gamma_h : float
-        Ratio of specific heats of the lifting gas (> 1).
+        Ratio of specific heats of the lifting gas, in (1, 1.7].
 
     Returns
     -------
     float
         K(0), lb/ft.
     """
-    for v, name, unit in ((V_b, "V_b", "ft³"), (g, "g", "ft/s²"), (rho_a, "rho_a", "slug/ft³"),
-                          (P0, "P0", "lb/ft²")):
-        check_positive(v, name, unit)
-    gam = float(check_array(gamma_h, "gamma_h", 1.0, lo_open=True))
+    for v, name in ((V_b, "V_b"), (g, "g"), (rho_a, "rho_a"), (P0, "P0")):
+        check_limit(v, name, SYSTEM_LIMITS[name])
+    gam = float(check_limit(gamma_h, "gamma_h", SYSTEM_LIMITS["gamma_h"]))
     return float(V_b * g**2 * rho_a**2 * (gam - 1.0) / (gam * P0))
+
+
+_BOUNCE_SPRING = Limit(1e-30, SYSTEM_LIMITS["K0"].hi, "lb/ft",
+                       "on a weaker spring even the lightest balloon, 1e-6 slug, bounces once "
+                       "in 200,000 years; above, see K0's range")
 
 
 def bounce_period(K0: float, mass: float) -> float:
@@ -95,17 +101,18 @@ def bounce_period(K0: float, mass: float) -> float:
     Parameters
     ----------
     K0 : float
-        Buoyancy spring, lb/ft (> 0).
+        Buoyancy spring, lb/ft, in [1e-30, 1e8] (on a weaker one even the lightest balloon
+        bounces once in 200,000 years).
     mass : float
-        Mass moving vertically (the train plus the apparent mass), slug (> 0).
+        Mass moving vertically (the train plus the apparent mass), slug, in [1e-6, 1e7].
 
     Returns
     -------
     float
         Period, s.
     """
-    K0 = float(check_positive(K0, "K0", "lb/ft"))
-    mass = float(check_positive(mass, "mass", "slug"))
+    K0 = float(check_limit(K0, "K0", _BOUNCE_SPRING))
+    mass = float(check_limit(mass, "mass", TRAIN_MASS))
     return float(2.0 * np.pi * np.sqrt(mass / K0))
 
 

@@ -17,13 +17,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..validation import check_array, check_positive
+from ..validation import check_array
+from .limits import (AREA, DRAG_COEFFICIENT, RELATIVE_SPEED, SYSTEM_LIMITS, TRAIN_MASS, Limit,
+                     check_limit)
 
-__all__ = ["SPHERE_DRAG_MAX_REYNOLDS", "translational_damping", "sphere_projected_area",
-           "reynolds_number", "sphere_drag_coefficient", "drift_time_constant"]
+__all__ = ["SPHERE_DRAG_MAX_REYNOLDS", "SPHERE_DRAG_MIN_REYNOLDS", "translational_damping",
+           "sphere_projected_area", "reynolds_number", "sphere_drag_coefficient", "drift_time_constant"]
 
 #: largest Reynolds number of the Schiller–Naumann sphere-drag correlation.
 SPHERE_DRAG_MAX_REYNOLDS: float = 1000.0
+#: smallest Reynolds number of the sphere fit (24/Re stays far from overflow).
+SPHERE_DRAG_MIN_REYNOLDS: float = 1e-12
 
 
 def translational_damping(drag_coefficient, rho_a: float, area: float, relative_speed):
@@ -35,23 +39,25 @@ def translational_damping(drag_coefficient, rho_a: float, area: float, relative_
     Parameters
     ----------
     drag_coefficient : float or array_like
-        Drag coefficient ξ_i of the balloon along the axis, dimensionless (≥ 0).
+        Drag coefficient ξ_i of the balloon along the axis, dimensionless, in [0, 1e14]
+        (the sphere fit's value at its smallest Reynolds number, 1e-12; ranges with their
+        reasons in :mod:`tbal.highalt.limits`).
     rho_a : float
-        Air density at float, slug/ft³ (> 0).
+        Air density at float, slug/ft³, in [1e-12, 1].
     area : float
-        Projected cross-sectional area normal to the axis, ft² (> 0).
+        Projected cross-sectional area normal to the axis, ft², in [1e-6, 1e10].
     relative_speed : float or array_like
-        Estimated average relative speed |u̇_i − w_i|, ft/s (≥ 0).
+        Estimated average relative speed |u̇_i − w_i|, ft/s, in [0, 1000].
 
     Returns
     -------
     float or ndarray
         C_i(0), lb·s/ft (slug/s).
     """
-    xi = check_array(drag_coefficient, "drag_coefficient", 0.0)
-    rho = check_positive(rho_a, "rho_a", "slug/ft³")
-    a = check_positive(area, "area", "ft²")
-    v = check_array(relative_speed, "relative_speed", 0.0, unit="ft/s")
+    xi = check_limit(drag_coefficient, "drag_coefficient", DRAG_COEFFICIENT)
+    rho = check_limit(rho_a, "rho_a", SYSTEM_LIMITS["rho_a"])
+    a = check_limit(area, "area", AREA)
+    v = check_limit(relative_speed, "relative_speed", RELATIVE_SPEED)
     out = 0.5 * xi * rho * a * v
     return float(out) if out.ndim == 0 else out
 
@@ -62,14 +68,14 @@ def sphere_projected_area(D: float) -> float:
     Parameters
     ----------
     D : float
-        Diameter, ft (> 0), e.g. Table 1's equivalent-sphere D.
+        Diameter, ft, in [1e-3, 1e5], e.g. Table 1's equivalent-sphere D.
 
     Returns
     -------
     float
         Area, ft².
     """
-    D = float(check_positive(D, "D", "ft"))
+    D = float(check_limit(D, "D", SYSTEM_LIMITS["D"]))
     return float(np.pi * D**2 / 4.0)
 
 
@@ -79,22 +85,23 @@ def reynolds_number(speed, D: float, rho_a: float, mu_a: float):
     Parameters
     ----------
     speed : float or array_like
-        Relative speed, ft/s (≥ 0).
+        Relative speed, ft/s, in [0, 1000].
     D : float
-        Diameter, ft (> 0).
+        Diameter, ft, in [1e-3, 1e5].
     rho_a : float
-        Air density, slug/ft³ (> 0).
+        Air density, slug/ft³, in [1e-12, 1].
     mu_a : float
-        Air dynamic viscosity, slug/(ft·s) (> 0).
+        Air dynamic viscosity, slug/(ft·s), in [1e-10, 1e-3].
 
     Returns
     -------
     float or ndarray
         Reynolds number, dimensionless.
     """
-    v = check_array(speed, "speed", 0.0, unit="ft/s")
-    out = (check_positive(rho_a, "rho_a", "slug/ft³") * v * check_positive(D, "D", "ft")
-           / check_positive(mu_a, "mu_a", "slug/(ft·s)"))
+    v = check_limit(speed, "speed", RELATIVE_SPEED)
+    out = (check_limit(rho_a, "rho_a", SYSTEM_LIMITS["rho_a"]) * v
+           * check_limit(D, "D", SYSTEM_LIMITS["D"])
+           / check_limit(mu_a, "mu_a", SYSTEM_LIMITS["mu_a"]))
     return float(out) if out.ndim == 0 else out
 
 
@@ -107,16 +114,23 @@ def sphere_drag_coefficient(reynolds):
     Parameters
     ----------
     reynolds : float or array_like
-        Reynolds number, dimensionless, in (0, :data:`SPHERE_DRAG_MAX_REYNOLDS`].
+        Reynolds number, dimensionless, in [1e-12, :data:`SPHERE_DRAG_MAX_REYNOLDS`]
+        (below 1e-12 the coefficient, 24/Re, heads for overflow; the damping it gives,
+        ξ ρ_a A |v| / 2, is then Stokes's 3π μ_a D, which needs no coefficient).
 
     Returns
     -------
     float or ndarray
         ξ, dimensionless.
     """
-    re = check_array(reynolds, "reynolds", 0.0, SPHERE_DRAG_MAX_REYNOLDS, lo_open=True)
+    re = check_array(reynolds, "reynolds", SPHERE_DRAG_MIN_REYNOLDS, SPHERE_DRAG_MAX_REYNOLDS)
     out = 24.0 / re * (1.0 + 0.15 * re**0.687)
     return float(out) if out.ndim == 0 else out
+
+
+_DRIFT_DAMPING = Limit(1e-12, SYSTEM_LIMITS["C1_0"].hi, "lb·s/ft",
+                       "0 for none; a weaker damper brings 1e7 slug to the air's speed in "
+                       "1e19 s, longer than the age of the universe", zero_ok=True)
 
 
 def drift_time_constant(mass: float, damping: float) -> float:
@@ -129,15 +143,16 @@ def drift_time_constant(mass: float, damping: float) -> float:
     Parameters
     ----------
     mass : float
-        Mass drifting with the balloon, ``m0* + σ0``, slug (> 0).
+        Mass drifting with the balloon, ``m0* + σ0``, slug, in [1e-6, 1e7].
     damping : float
-        Translational damping C_i(0), lb·s/ft (≥ 0; 0 gives infinity).
+        Translational damping C_i(0), lb·s/ft, 0 (giving infinity) or in [1e-12, 1e8]
+        (a weaker damper takes longer than the age of the universe).
 
     Returns
     -------
     float
         Time constant, s (``inf`` without damping).
     """
-    m = float(check_positive(mass, "mass", "slug"))
-    c = float(check_array(damping, "damping", 0.0, unit="lb·s/ft"))
+    m = float(check_limit(mass, "mass", TRAIN_MASS))
+    c = float(check_limit(damping, "damping", _DRIFT_DAMPING))
     return float("inf") if c == 0.0 else m / c

@@ -60,11 +60,15 @@ gust rises nearly so fast; shorter ramps divide into overflowing accelerations).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
 
 from ..validation import check_array
 
 __all__ = ["Limit", "SYSTEM_LIMITS", "GUST_SPEED_MAX", "GUST_TIME_MAX", "GUST_RAMP_MIN",
-           "check_system_field"]
+           "RELATIVE_SPEED", "DRAG_COEFFICIENT", "AREA", "TRAIN_MASS", "ADDED_MASS_COEFFICIENT",
+           "POSITIVE_INERTIA", "check_limit", "check_system_field"]
 
 
 @dataclass(frozen=True)
@@ -144,6 +148,22 @@ GUST_TIME_MAX: float = 1e6
 GUST_RAMP_MIN: float = 1e-6
 
 
+#: relative speed of balloon and air, ft/s (as a gust's velocity).
+RELATIVE_SPEED = Limit(0.0, GUST_SPEED_MAX, "ft/s", "measured winds stay below 450 ft/s")
+#: drag coefficient: up to the sphere fit's value at its smallest Reynolds number.
+DRAG_COEFFICIENT = Limit(0.0, 1e14, "", "the sphere drag fit reaches 2.4e13 at Re = 1e-12")
+#: projected area, ft² (the diameters' range squared).
+AREA = Limit(1e-6, 1e10, "ft²", "the area of a sphere 1e-3 to 1e5 ft across")
+#: a mass moving with the balloon (σ0 plus the added mass), slug.
+TRAIN_MASS = Limit(1e-6, 1e7, "slug", "four masses and the added mass, each at most 1e6 slug")
+#: added-mass coefficient k of eq. 8 (1/2 for a sphere).
+ADDED_MASS_COEFFICIENT = Limit(0.0, 100.0, "", "added-mass coefficients of bodies are of "
+                               "order 1 (a sphere's is 1/2)")
+#: a moment of inertia that must be positive, slug·ft².
+POSITIVE_INERTIA = Limit(1e-12, 1e12, "slug·ft²", "smaller is no body; larger, see the "
+                         "inertias' range")
+
+
 def check_system_field(name: str, value: float) -> float:
     """Check one :class:`tbal.highalt.LinkedBalloonSystem` field against :data:`SYSTEM_LIMITS`.
 
@@ -166,17 +186,40 @@ def check_system_field(name: str, value: float) -> float:
         the field, its range and unit, and the reason for the range.
     """
     lim = SYSTEM_LIMITS[name]
-    arr = check_array(value, name, unit=lim.unit)
-    if arr.ndim != 0:
-        raise ValueError(f"{name} must be a scalar; got shape {arr.shape}")
-    v = float(arr)
-    if lim.zero_ok and v == 0.0:
-        return v
+    if np.ndim(value) != 0:
+        raise ValueError(f"{name} must be a scalar; got shape {np.shape(value)}")
+    return float(check_limit(value, name, lim))
+
+
+def check_limit(value: Any, name: str, limit: Limit) -> np.ndarray:
+    """Check that every element of ``value`` is finite and inside ``limit``.
+
+    Parameters
+    ----------
+    value : float or array_like
+        The input, in ``limit.unit``.
+    name : str
+        Parameter name used in the error message.
+    limit : Limit
+        Its valid range.
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter, its range and unit, and the reason for the range.
+    """
+    arr = check_array(value, name, unit=limit.unit)
+    inside = arr if not limit.zero_ok else arr[arr != 0.0]
     try:
-        check_array(v, name, lim.lo, lim.hi, lo_open=lim.lo_open, unit=lim.unit)
+        check_array(inside, name, limit.lo, limit.hi, lo_open=limit.lo_open, unit=limit.unit)
     except ValueError as exc:
         msg = str(exc)
-        if lim.zero_ok:
+        if limit.zero_ok:
             msg = msg.replace(" must lie in ", " must be 0 or lie in ", 1)
-        raise ValueError(f"{msg} ({lim.reason})") from None
-    return v
+        raise ValueError(f"{msg} ({limit.reason})") from None
+    return arr

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..validation import check_array, check_positive
+from .limits import POSITIVE_INERTIA, SYSTEM_LIMITS, check_limit
 
 __all__ = ["stokes_layer_coefficient", "apparent_spin_inertia", "rate_for_apparent_inertia",
            "spin_damping", "rigid_connector_frequency"]
@@ -32,24 +33,24 @@ def stokes_layer_coefficient(D: float, rho_a: float, mu_a: float, rho_h: float,
     Parameters
     ----------
     D : float
-        Balloon diameter, ft (> 0).
+        Balloon diameter, ft, in [1e-3, 1e5] (ranges: :data:`tbal.highalt.limits.SYSTEM_LIMITS`).
     rho_a, mu_a : float
-        Air density, slug/ft³ (> 0), and dynamic viscosity, slug/(ft·s) (> 0).
+        Air density, slug/ft³, in [1e-12, 1], and dynamic viscosity, slug/(ft·s), in
+        [1e-10, 1e-3].
     rho_h, mu_h : float
-        Helium density, slug/ft³ (≥ 0; 0 drops the inner layer), and viscosity, slug/(ft·s).
+        Helium density, slug/ft³, in [0, 1] (0 drops the inner layer), and viscosity,
+        slug/(ft·s), in [1e-10, 1e-3].
 
     Returns
     -------
     float
         Coefficient, slug·ft²·(rad/s)^½.
     """
-    D = float(check_positive(D, "D", "ft"))
-    rho_a = float(check_positive(rho_a, "rho_a", "slug/ft³"))
-    mu_a = float(check_positive(mu_a, "mu_a", "slug/(ft·s)"))
-    rho_h = float(check_array(rho_h, "rho_h", 0.0, unit="slug/ft³"))
+    D, rho_a, mu_a, rho_h = (float(check_limit(v, n, SYSTEM_LIMITS[n])) for v, n in
+                             ((D, "D"), (rho_a, "rho_a"), (mu_a, "mu_a"), (rho_h, "rho_h")))
     term_h = 0.0
     if rho_h > 0:
-        mu_h = float(check_positive(mu_h, "mu_h", "slug/(ft·s)"))
+        mu_h = float(check_limit(mu_h, "mu_h", SYSTEM_LIMITS["mu_h"]))
         term_h = rho_h * np.sqrt(2.0 * mu_h / rho_h)
     return float(np.pi / 12.0 * D**4 * (rho_a * np.sqrt(2.0 * mu_a / rho_a) + term_h))
 
@@ -86,7 +87,8 @@ def rate_for_apparent_inertia(inertia, D: float, rho_a: float, mu_a: float, rho_
     Parameters
     ----------
     inertia : float or array_like
-        Apparent inertia, slug·ft² (> 0).
+        Apparent inertia, slug·ft², in [1e-12, 1e12] (smaller is no body; larger, beyond
+        the range of the inertias).
     D : float
         Balloon diameter, ft.
     rho_a, mu_a : float
@@ -99,7 +101,7 @@ def rate_for_apparent_inertia(inertia, D: float, rho_a: float, mu_a: float, rho_
     float or ndarray
         Rate, rad/s.
     """
-    i = check_positive(inertia, "inertia", "slug·ft²")
+    i = check_limit(inertia, "inertia", POSITIVE_INERTIA)
     out = (stokes_layer_coefficient(D, rho_a, mu_a, rho_h, mu_h) / i) ** 2
     return float(out) if np.ndim(inertia) == 0 else out
 
@@ -115,11 +117,11 @@ def spin_damping(spin_rate, alpha: float, rho_a: float, mu_a: float, D: float):
     spin_rate : float or array_like
         Estimated average balloon spin rate |θ̇_3(1)|, rad/s (≥ 0).
     alpha : float
-        Spin-damping constant (≥ 0).
+        Spin-damping constant, in [0, 1000].
     rho_a, mu_a : float
-        Air density, slug/ft³, and viscosity, slug/(ft·s).
+        Air density, slug/ft³, in [1e-12, 1], and viscosity, slug/(ft·s), in [1e-10, 1e-3].
     D : float
-        Balloon diameter, ft.
+        Balloon diameter, ft, in [1e-3, 1e5].
 
     Returns
     -------
@@ -127,6 +129,8 @@ def spin_damping(spin_rate, alpha: float, rho_a: float, mu_a: float, D: float):
         c(1), lb·ft·s/rad.
     """
     rate = check_array(spin_rate, "spin_rate", 0.0, unit="rad/s")
+    alpha, rho_a, mu_a, D = (float(check_limit(v, n, SYSTEM_LIMITS[n])) for v, n in
+                             ((alpha, "alpha"), (rho_a, "rho_a"), (mu_a, "mu_a"), (D, "D")))
     out = alpha * np.sqrt(rho_a * mu_a) * D**4 * np.sqrt(rate)
     return float(out) if np.ndim(spin_rate) == 0 else out
 
@@ -142,18 +146,18 @@ def rigid_connector_frequency(k2: float, i_balloon: float, i_platform: float) ->
     Parameters
     ----------
     k2 : float
-        Suspension connector stiffness, lb·ft/rad (≥ 0).
+        Suspension connector stiffness, lb·ft/rad, in [0, 1e12].
     i_balloon : float
-        Balloon spin inertia, real plus apparent, slug·ft² (> 0).
+        Balloon spin inertia, real plus apparent, slug·ft², in [1e-12, 1e12].
     i_platform : float
-        Platform spin inertia, slug·ft² (> 0).
+        Platform spin inertia, slug·ft², in [1e-12, 1e12].
 
     Returns
     -------
     float
         Ω, rad/s.
     """
-    k2 = float(check_array(k2, "k2", 0.0, unit="lb·ft/rad"))
-    ib = float(check_positive(i_balloon, "i_balloon", "slug·ft²"))
-    ip = float(check_positive(i_platform, "i_platform", "slug·ft²"))
+    k2 = float(check_limit(k2, "k2", SYSTEM_LIMITS["k2"]))
+    ib = float(check_limit(i_balloon, "i_balloon", POSITIVE_INERTIA))
+    ip = float(check_limit(i_platform, "i_platform", POSITIVE_INERTIA))
     return float(np.sqrt(k2 * (1.0 / ib + 1.0 / ip)))

@@ -628,17 +628,22 @@ def _positive(x):
     return bool(np.isfinite(x) and x > 0.0)
 
 
+def _within(x, lo, hi):
+    return bool(np.isfinite(x) and lo <= x <= hi)
+
+
 @settings(max_examples=60, deadline=None)
 @given(k0=_ANY, mass=_ANY)
 @example(k0=2.0, mass=8.0)
 @example(k0=0.0, mass=1.0)
 @example(k0=1.0, mass=-np.inf)
 def test_bounce_period_refuses_a_spring_or_mass_that_is_not_positive(k0, mass):
-    # K(0) is checked first, then the mass; the refusal names the parameter
-    if not _positive(k0):
+    # K(0) is checked first, then the mass; the refusal names the parameter.  Ranges
+    # (tbal.highalt.limits): K(0) in [1e-30, 1e8] lb/ft, the mass in [1e-6, 1e7] slug
+    if not _within(k0, 1e-30, 1e8):
         with pytest.raises(ValueError, match=r"^K0 must "):
             buoyancy.bounce_period(k0, mass)
-    elif not _positive(mass):
+    elif not _within(mass, 1e-6, 1e7):
         with pytest.raises(ValueError, match=r"^mass must "):
             buoyancy.bounce_period(k0, mass)
     else:
@@ -671,12 +676,13 @@ def test_helium_density_refuses_an_air_density_that_is_not_positive(rho):
 @example(k2=1.0, ib=np.nan, ip=1.0)
 @example(k2=1.0, ib=1.0, ip=0.0)
 def test_rigid_connector_frequency_refuses_outside_its_domain(k2, ib, ip):
-    # k(2) ≥ 0 (zero: no connector, no torsion), then I_b > 0, then I_p > 0
-    if not (np.isfinite(k2) and k2 >= 0.0):
+    # k(2) in [0, 1e12] lb·ft/rad (zero: no connector, no torsion), then I_b, then I_p,
+    # both in [1e-12, 1e12] slug·ft² (the ranges of tbal.highalt.limits)
+    if not _within(k2, 0.0, 1e12):
         match = r"^k2 must "
-    elif not _positive(ib):
+    elif not _within(ib, 1e-12, 1e12):
         match = r"^i_balloon must "
-    elif not _positive(ip):
+    elif not _within(ip, 1e-12, 1e12):
         match = r"^i_platform must "
     else:
         omega = spin.rigid_connector_frequency(k2, ib, ip)

@@ -19,7 +19,7 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from tbal import highalt
-from tbal.highalt import gusts
+from tbal.highalt import buoyancy, drag, gusts, spin
 from tbal.mass.sweep import mass_characteristics_sweep
 
 EXTREME = settings(max_examples=30, deadline=None, derandomize=True,
@@ -94,6 +94,55 @@ def test_a_gust_pulse_time_or_speed_is_refused_by_name_or_gives_finite_results(f
             assert field in str(exc), exc
             return
     assert _all_finite(results), (field, value)
+
+
+def _free_functions() -> dict:
+    s = highalt.lacate()
+    air = dict(rho_a=s.rho_a, mu_a=s.mu_a)
+    layers = dict(D=s.D, **air, rho_h=s.rho_h, mu_h=s.mu_h)
+    return {
+        drag.translational_damping: dict(drag_coefficient=0.5, rho_a=s.rho_a, area=1.4e5,
+                                         relative_speed=0.005),
+        drag.reynolds_number: dict(speed=0.005, D=s.D, **air),
+        drag.sphere_drag_coefficient: dict(reynolds=46.0),
+        drag.sphere_projected_area: dict(D=s.D),
+        drag.drift_time_constant: dict(mass=278.0, damping=2.0),
+        buoyancy.equivalent_diameter: dict(V_b=s.V_b),
+        buoyancy.apparent_mass: dict(rho_a=s.rho_a, V_b=s.V_b, k=0.5),
+        buoyancy.buoyancy_spring: dict(V_b=s.V_b, g=s.g, rho_a=s.rho_a, P0=s.P0,
+                                       gamma_h=s.gamma_h),
+        buoyancy.bounce_period: dict(K0=s.K0, mass=278.0),
+        buoyancy.helium_density: dict(rho_a=s.rho_a),
+        spin.stokes_layer_coefficient: layers,
+        spin.apparent_spin_inertia: dict(rate=0.1, **layers),
+        spin.rate_for_apparent_inertia: dict(inertia=6.4e4, **layers),
+        spin.spin_damping: dict(spin_rate=0.01, alpha=s.alpha, **air, D=s.D),
+        spin.rigid_connector_frequency: dict(k2=s.k2, i_balloon=4.56e6, i_platform=s.I33_3),
+    }
+
+
+FREE = _free_functions()
+FREE_ARGUMENTS = [(fn, name) for fn, kwargs in FREE.items() for name in kwargs]
+
+
+@EXTREME
+@given(call=st.sampled_from(FREE_ARGUMENTS), value=VALUES)
+@example(call=(spin.stokes_layer_coefficient, "D"), value=1e150)
+@example(call=(spin.rate_for_apparent_inertia, "inertia"), value=1e-150)
+@example(call=(drag.reynolds_number, "rho_a"), value=1e300)
+@example(call=(buoyancy.buoyancy_spring, "rho_a"), value=1e150)
+def test_an_r4_function_argument_is_refused_by_name_or_gives_a_finite_result(call, value):
+    fn, name = call
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        try:
+            result = fn(**{**FREE[fn], name: value})
+        except ValueError as exc:
+            assert name in str(exc), exc
+            return
+    assert _all_finite([result]), (fn.__name__, name, value)
+    if np.isfinite(value) and value != 0.0:  # a non-zero input gives no underflowed zero
+        assert np.all(np.asarray(result) != 0.0) or FREE[fn].get(name) == 0.0, (fn, name)
 
 
 @EXTREME
