@@ -143,8 +143,12 @@ class LinearModel:
         """
         if "modes" in self._cache:
             return self._cache["modes"].copy()
-        ss = self.state_space
-        wn, zeta, poles = control.damp(ss, doprint=False)
+        # python-control's poles; its damp() would divide a zero pole's real part by its
+        # zero modulus and warn, so ζ = -Re(p)/|p| is formed here, undefined (NaN) at p = 0
+        poles = self.state_space.poles()
+        wn = np.abs(poles)
+        zeta = np.full(poles.shape, np.nan)
+        np.divide(-poles.real, wn, out=zeta, where=wn > 0)
         vals, vecs = np.linalg.eig(self.a_matrix)
         n = self.n
         # pair each python-control pole with its eigenvector

@@ -33,3 +33,17 @@ def test_an_r4_deck_value_outside_its_range_is_one_line_naming_the_field(setting
     assert len(errors) == 1 and errors[0].startswith("tbal modes: error: "), err
     assert text in errors[0], errors[0]
     assert "r4_lacate.toml" in errors[0] and "Traceback" not in err
+
+
+def test_a_calm_wind_stability_map_warns_nothing(capsys):
+    # in a calm the lateral motion has a neutral root (a pole at 0): its damping ratio is
+    # undefined and printed empty, without a division warning
+    out = io.StringIO()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        code = cli.main(["stability", "--case", "r1_bj_46k_nolaro", "--wind-kt", "0",
+                         "--format", "csv"], out=out)
+    err = capsys.readouterr().err
+    assert code == 0 and "Warning" not in err, err
+    lateral = [line for line in out.getvalue().splitlines() if ",lateral," in line]
+    assert len(lateral) == 1 and lateral[0].split(",")[2:4] == ["0.0", ""], lateral
