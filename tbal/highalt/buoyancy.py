@@ -104,7 +104,7 @@ def bounce_period(K0: float, mass: float) -> float:
         Buoyancy spring, lb/ft, in [1e-30, 1e8] (on a weaker one even the lightest balloon
         bounces once in 200,000 years).
     mass : float
-        Mass moving vertically (the train plus the apparent mass), slug, in [1e-6, 1e7].
+        Mass moving vertically (the train plus the apparent mass), slug, in [1e-6, 1e8].
 
     Returns
     -------

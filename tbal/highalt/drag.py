@@ -129,8 +129,8 @@ def sphere_drag_coefficient(reynolds):
 
 
 _DRIFT_DAMPING = Limit(1e-12, SYSTEM_LIMITS["C1_0"].hi, "lb·s/ft",
-                       "0 for none; a weaker damper brings 1e7 slug to the air's speed in "
-                       "1e19 s, longer than the age of the universe", zero_ok=True)
+                       "0 for none; a weaker damper brings 1e8 slug to the air's speed in "
+                       "1e20 s, longer than the age of the universe", zero_ok=True)
 
 
 def drift_time_constant(mass: float, damping: float) -> float:
@@ -143,7 +143,7 @@ def drift_time_constant(mass: float, damping: float) -> float:
     Parameters
     ----------
     mass : float
-        Mass drifting with the balloon, ``m0* + σ0``, slug, in [1e-6, 1e7].
+        Mass drifting with the balloon, ``m0* + σ0``, slug, in [1e-6, 1e8].
     damping : float
         Translational damping C_i(0), lb·s/ft, 0 (giving infinity) or in [1e-12, 1e8]
         (a weaker damper takes longer than the age of the universe).

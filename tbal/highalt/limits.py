@@ -10,46 +10,52 @@ model they only square or multiply into overflow (a length of 10¹⁵⁰ ft give
 ``r² σ`` = inf) or push a mass or inertia below the rounding of the others, where the
 equations lose it.  R4's own inputs lie well inside every range.
 
-=================  ==================  ============================================
-field(s)           range               reason for the bounds
-=================  ==================  ============================================
-m0, m1, m2, m3     [1e-6, 1e6] slug    15 mg to 14,600 t: from a toy balloon's
-                                       fitting to about 2,000 times the heaviest
-                                       balloon train flown
-m0_star            [0, 1e6] slug       the added mass of air, ρ_a V_b / 2, stays
-                                       below 1e6 slug even for 1e9 ft³ at sea level
-r1, r2, r3, D      [1e-3, 1e5] ft      a clevis (0.01 in) to 19 miles: beyond any
-                                       suspension and any balloon diameter
-eps1, eps2, eps3   [-1e5, 1e5] ft      the centre of buoyancy lies inside the
-                                       balloon, so within its largest size
-inertias I…        [0, 1e12] slug·ft²  a shell of 1e6 slug and 1,000 ft radius
-                                       holds 7e11 slug·ft²
-g                  [0.1, 1000] ft/s²   every body with an atmosphere, Pluto
-                                       (2 ft/s²) to Jupiter (81 ft/s²)
-V_b                [1e-6, 1e10] ft³    a 0.15-in bubble to 170 times the largest
-                                       balloon flown
-rho_a, rho_h       [1e-12, 1] slug/ft³  (rho_h from 0) from far above any float
-                                       altitude to 8 times Venus's surface air
-mu_a, mu_h         [1e-10, 1e-3]       every gas: gas viscosities lie between
-                   slug/(ft·s)         2e-8 and 2e-6 slug/(ft·s)
-alpha              [0, 1000]           the spin-damping constant of eq. 11 is of
-                                       order 1 (R4: 0.16)
-k2, k3             [0, 1e12] lb·ft/rad a steel shaft 1 ft thick and 1 ft long
-                                       (1.7e8 lb·ft/rad) is already a rigid joint;
-                                       the margin lets a stiffness approach the
-                                       rigid limit (``rigid_connector_frequency``)
-c1, c2, c3         0 or [1e-6, 1e8]    below 1e-6 a damper on a massless link
-                   lb·ft·s/rad         relaxes faster than 1e-8 s, which the
-                                       time response cannot resolve: give 0
-C1_0, C2_0, C3_0   [0, 1e8] lb·s/ft    1e8 lb of drag at 1 ft/s is 10⁴ times the
-                                       weight of the heaviest balloon train
-K0                 [0, 1e8] lb/ft      ρ_a g V_b / h of a 1e10 ft³ balloon at sea
-                                       level is below 1e4 lb/ft
-P0                 [1e-6, 1e6] lb/ft²  near vacuum to 5 times Venus's surface
-                                       pressure
-gamma_h            (1, 1.7]            no gas exceeds 5/3 (monatomic); 1.7
-                                       leaves room for a rounded 1.67
-=================  ==================  ============================================
+=================  =====================  ==========================================
+field(s)           range                  reason for the bounds
+=================  =====================  ==========================================
+m0, m1, m2, m3     [1e-6, 1e6] slug       15 mg to 14,600 t: from a toy balloon's
+                                          fitting to about 2,000 times the heaviest
+                                          balloon train flown
+m0_star            [0, 1e7] slug          a sphere's added mass, half the air it
+                                          displaces, is 1.2e7 slug for the largest
+                                          volume (1e10 ft³) at sea level
+r1, r2, r3, D      [1e-3, 1e5] ft         a clevis (0.01 in) to 19 miles: beyond any
+                                          suspension and any balloon diameter
+eps1, eps2, eps3   [-1e5, 1e5] ft         the centre of buoyancy lies inside the
+                                          balloon, so within its largest size
+inertias I…        [0, 1e12] slug·ft²     a shell of 1e6 slug and 1,000 ft radius
+                                          holds 7e11 slug·ft²
+g                  [0.1, 1000] ft/s²      every body with an atmosphere, Pluto
+                                          (2 ft/s²) to Jupiter (81 ft/s²)
+V_b                [1e-6, 1e10] ft³       a 0.15-in bubble to 170 times the largest
+                                          balloon flown
+rho_a              [1e-12, 1] slug/ft³    far above any float altitude to 8 times
+                                          the air at Venus's surface
+rho_h              [0, 1] slug/ft³        as the air (0 drops the gas's layer)
+mu_a, mu_h         [1e-10, 1e-3]          gas viscosities lie between 2e-8 and
+                   slug/(ft·s)            2e-6 slug/(ft·s)
+alpha              [0, 1000]              the spin-damping constant of eq. 11 is of
+                                          order 1 (R4: 0.16)
+k2, k3             [0, 1e12] lb·ft/rad    a steel shaft 1 ft thick and 1 ft long
+                                          (1.7e8 lb·ft/rad) is already a rigid
+                                          joint; the margin lets a stiffness
+                                          approach the rigid limit
+                                          (``rigid_connector_frequency``)
+c1, c2, c3         0 or [1e-6, 1e8]       below 1e-6 a damper on a massless link
+                   lb·ft·s/rad            relaxes within nanoseconds (LACATE's
+                                          connectors), which the time response
+                                          cannot resolve: give 0
+C1_0, C2_0, C3_0   [0, 1e8] lb·s/ft       1e8 lb of drag at 1 ft/s is thousands of
+                                          times the weight of the heaviest
+                                          balloon train
+K0                 [0, 1e8] lb/ft         the buoyancy spring of eq. 6 of a 1e10
+                                          ft³ balloon at sea level is about 1e4
+                                          lb/ft
+P0                 [1e-6, 1e6] lb/ft²     near vacuum to 5 times Venus's surface
+                                          pressure
+gamma_h            (1, 1.7]               no gas exceeds 5/3 (monatomic); 1.7
+                                          leaves room for a rounded 1.67
+=================  =====================  ==========================================
 
 A gust pulse (:class:`tbal.highalt.GustPulse`) takes velocities within ±1,000 ft/s (the
 strongest winds measured, in tornadoes and jet streams, stay below 450 ft/s), times up
@@ -106,14 +112,14 @@ _LENGTH = Limit(1e-3, 1e5, "ft", "0.01 in to 19 miles, beyond any suspension or 
 _INERTIA = Limit(0.0, 1e12, "slug·ft²",
                  "a shell of 1e6 slug and 1,000 ft radius holds 7e11 slug·ft²")
 _DAMPING = Limit(1e-6, 1e8, "lb·ft·s/rad",
-                 "0 for none; below 1e-6 a damper on a massless link relaxes faster than "
-                 "the response resolves", zero_ok=True)
+                 "0 for none; below 1e-6 a damper on a massless link relaxes within "
+                 "nanoseconds, faster than the response resolves", zero_ok=True)
 
 #: valid range of every :class:`tbal.highalt.LinkedBalloonSystem` field (reasons above).
 SYSTEM_LIMITS: dict[str, Limit] = {
     **_limits(("m0", "m1", "m2", "m3"), _MASS),
-    "m0_star": Limit(0.0, 1e6, "slug", "half the air a 1e9 ft³ balloon displaces at sea level "
-                     "is 1.2e6 slug"),
+    "m0_star": Limit(0.0, 1e7, "slug", "half the air a 1e10 ft³ balloon displaces at sea "
+                     "level is 1.2e7 slug"),
     **_limits(("r1", "r2", "r3", "D"), _LENGTH),
     **_limits(("eps1", "eps2", "eps3"), Limit(-1e5, 1e5, "ft",
                                              "the centre of buoyancy lies inside the balloon")),
@@ -132,10 +138,10 @@ SYSTEM_LIMITS: dict[str, Limit] = {
                                   "use rigid_connector_frequency for the limit")),
     **_limits(("c1", "c2", "c3"), _DAMPING),
     **_limits(("C1_0", "C2_0", "C3_0"), Limit(0.0, 1e8, "lb·s/ft",
-                                              "1e8 lb of drag at 1 ft/s is 10⁴ times the "
-                                              "heaviest balloon train's weight")),
+                                              "1e8 lb of drag at 1 ft/s is thousands of times "
+                                              "the heaviest balloon train's weight")),
     "K0": Limit(0.0, 1e8, "lb/ft", "the buoyancy spring of a 1e10 ft³ balloon at sea level "
-                "is below 1e4 lb/ft"),
+                "is about 1e4 lb/ft"),
     "P0": Limit(1e-6, 1e6, "lb/ft²", "near vacuum to 5 times Venus's surface pressure"),
     "gamma_h": Limit(1.0, 1.7, "", "no gas exceeds 5/3 (monatomic)", lo_open=True),
 }
@@ -155,7 +161,8 @@ DRAG_COEFFICIENT = Limit(0.0, 1e14, "", "the sphere drag fit reaches 2.4e13 at R
 #: projected area, ft² (the diameters' range squared).
 AREA = Limit(1e-6, 1e10, "ft²", "the area of a sphere 1e-3 to 1e5 ft across")
 #: a mass moving with the balloon (σ0 plus the added mass), slug.
-TRAIN_MASS = Limit(1e-6, 1e7, "slug", "four masses and the added mass, each at most 1e6 slug")
+TRAIN_MASS = Limit(1e-6, 1e8, "slug", "four masses of at most 1e6 slug and an added mass of "
+                   "at most 1e7 slug")
 #: added-mass coefficient k of eq. 8 (1/2 for a sphere).
 ADDED_MASS_COEFFICIENT = Limit(0.0, 100.0, "", "added-mass coefficients of bodies are of "
                                "order 1 (a sphere's is 1/2)")

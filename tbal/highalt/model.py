@@ -64,7 +64,7 @@ class LinkedBalloonSystem:
     m0 : float
         Balloon shell and gas mass, slug, in [1e-6, 1e6].
     m0_star : float
-        Apparent (added) mass of the balloon, slug, in [0, 1e6].
+        Apparent (added) mass of the balloon, slug, in [0, 1e7].
     m1, m2, m3 : float
         Masses at the lower ends of links 1, 2, 3, slug, in [1e-6, 1e6]; ``m3`` is the
         platform.

@@ -639,11 +639,11 @@ def _within(x, lo, hi):
 @example(k0=1.0, mass=-np.inf)
 def test_bounce_period_refuses_a_spring_or_mass_that_is_not_positive(k0, mass):
     # K(0) is checked first, then the mass; the refusal names the parameter.  Ranges
-    # (tbal.highalt.limits): K(0) in [1e-30, 1e8] lb/ft, the mass in [1e-6, 1e7] slug
+    # (tbal.highalt.limits): K(0) in [1e-30, 1e8] lb/ft, the mass in [1e-6, 1e8] slug
     if not _within(k0, 1e-30, 1e8):
         with pytest.raises(ValueError, match=r"^K0 must "):
             buoyancy.bounce_period(k0, mass)
-    elif not _within(mass, 1e-6, 1e7):
+    elif not _within(mass, 1e-6, 1e8):
         with pytest.raises(ValueError, match=r"^mass must "):
             buoyancy.bounce_period(k0, mass)
     else:
