@@ -18,7 +18,7 @@ from typing import Any
 
 import pytest
 
-__all__ = ["pytest_addoption", "pytest_runtest_makereport", "pytest_sessionfinish",
+__all__ = ["silenced", "pytest_addoption", "pytest_runtest_makereport", "pytest_sessionfinish",
            "executed_notebooks", "add_to_cache", "main"]
 
 _OPTION = "--nbval-save-executed"
@@ -65,6 +65,35 @@ def pytest_runtest_makereport(item: Any, call: Any):
         item.cell.outputs = list(item.test_outputs or [])
 
 
+def silenced(source: str) -> bool:
+    """Whether IPython shows no result for a cell: its last statement ends with ``;``.
+
+    nbval runs cells without storing them in IPython's history, which is where IPython looks
+    for the semicolon, so under nbval such a cell still returns its value; the book's own
+    execution does not show it, and neither do the notebooks kept here.
+
+    Parameters
+    ----------
+    source : str
+        The cell's code.
+
+    Returns
+    -------
+    bool
+    """
+    import io
+    import tokenize
+
+    try:
+        tokens = list(tokenize.generate_tokens(io.StringIO(source).readline))
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        return False
+    skip = {tokenize.NEWLINE, tokenize.NL, tokenize.COMMENT, tokenize.ENDMARKER,
+            tokenize.INDENT, tokenize.DEDENT}
+    last = [t for t in tokens if t.type not in skip]
+    return bool(last) and last[-1].string == ";"
+
+
 def executed_notebooks() -> dict[str, Any]:
     """The notebooks of this session whose cells all passed, with their outputs.
 
@@ -83,6 +112,9 @@ def executed_notebooks() -> dict[str, Any]:
             if cell.get("cell_type") == "code":
                 count += 1
                 cell["execution_count"] = count
+                if silenced(cell.get("source", "")):  # as IPython shows it: no result
+                    cell["outputs"] = [o for o in cell.get("outputs", [])
+                                       if o.get("output_type") != "execute_result"]
                 for output in cell.get("outputs", []):
                     if output.get("output_type") == "execute_result":
                         output["execution_count"] = count

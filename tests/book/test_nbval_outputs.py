@@ -23,7 +23,8 @@ def _notebook(path, *sources):
 
 
 def test_passed_notebooks_are_kept_with_their_outputs_and_match_in_the_cache(tmp_path):
-    good = _notebook(tmp_path / "good.ipynb", "x = 6 * 7", "x", "print('hello')")
+    good = _notebook(tmp_path / "good.ipynb", "x = 6 * 7", "x", "print('hello')",
+                     "x + 1;  # shown by nothing, as in IPython")
     _notebook(tmp_path / "bad.ipynb", "1", "raise ValueError('no')")
     out = tmp_path / "executed"
     run = subprocess.run(
@@ -36,14 +37,16 @@ def test_passed_notebooks_are_kept_with_their_outputs_and_match_in_the_cache(tmp
     assert not (out / "bad.ipynb").exists()  # ... and is not kept
     kept = nbformat.read(out / "good.ipynb", as_version=4)
     code = [c for c in kept.cells if c.cell_type == "code"]
-    assert [c.execution_count for c in code] == [1, 2, 3]
+    assert [c.execution_count for c in code] == [1, 2, 3, 4]
+    assert code[3].outputs == []  # the semicolon's silence kept
     assert code[1].outputs[0]["data"]["text/plain"] == "42"
     assert "hello" in code[2].outputs[0]["text"]
     cache = tmp_path / "cache"
     assert nbval_outputs.add_to_cache(out, cache) == 1
     record = get_cache(str(cache)).match_cache_notebook(good)
     assert record.data["executed_by"] == "nbval"
-    edited = _notebook(tmp_path / "edited.ipynb", "x = 6 * 8", "x", "print('hello')")
+    edited = _notebook(tmp_path / "edited.ipynb", "x = 6 * 8", "x", "print('hello')",
+                       "x + 1;  # shown by nothing, as in IPython")
     with pytest.raises(KeyError):
         get_cache(str(cache)).match_cache_notebook(edited)
 
@@ -51,3 +54,12 @@ def test_passed_notebooks_are_kept_with_their_outputs_and_match_in_the_cache(tmp
 def test_command_line_usage(capsys):
     assert nbval_outputs.main([]) == 2
     assert "usage" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("source, quiet", [
+    ("x;", True), ("f(x);  # a comment", True), ("x", False), ("x = 1;", True),
+    ("for i in y:\n    f(i);\n", True), ("s = ';'", False), ("x  # ends with ;", False),
+    ("", False), ("def f(:\n", False),
+])
+def test_silenced_follows_ipython_semicolon_rule(source, quiet):
+    assert nbval_outputs.silenced(source) is quiet
