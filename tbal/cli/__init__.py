@@ -24,8 +24,8 @@ Modules:
 * :mod:`tbal.cli.flags` — which options a command line gives: a repeated option or one that
   does not apply is refused, never silently dropped;
 * one module per command family: :mod:`tbal.cli.data` (``atmosphere``,
-  ``scorecard``, ``cases``), :mod:`tbal.cli.design` (R1: ``cable``, ``weight``,
-  ``system``, ``size``), :mod:`tbal.cli.dynamics` (``modes``),
+  ``scorecard``, ``cases``), :mod:`tbal.cli.cable` (R1: ``cable``),
+  :mod:`tbal.cli.design` (R1: ``weight``, ``system``, ``size``), :mod:`tbal.cli.dynamics` (``modes``),
   :mod:`tbal.cli.stability` (``stability``), :mod:`tbal.cli.rerun` (``rerun``).
 
 No module of this package imports numpy, pandas or the physics at import
@@ -36,7 +36,8 @@ starts fast.
 from __future__ import annotations
 
 from .data import atmosphere_table
-from .design import cable_inputs, system_frame
+from .cable import cable_inputs
+from .design import system_frame
 from .dynamics import modes_frame
 from .entry import build_parser, main
 from .options import add_case_options, add_command, case_from_args

@@ -31,7 +31,7 @@ import sys
 import warnings
 from typing import IO, Sequence
 
-from . import data, design, dynamics, rerun, stability
+from . import cable, data, design, dynamics, rerun, stability
 from .flags import GIVEN_ATTR, NEGATIVE_NUMBER, check_repeats, record
 from .options import check_finite_flags, command_parser, flags_given, numeric_inputs
 from .output import ascii_fallback, error_text
@@ -58,6 +58,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser._negative_number_matcher = NEGATIVE_NUMBER
     sub = parser.add_subparsers(title="commands", metavar="COMMAND")
     data.add_atmosphere(sub)
+    cable.add_commands(sub)
     design.add_commands(sub)
     dynamics.add_commands(sub)
     stability.add_commands(sub)

@@ -187,6 +187,9 @@ def sizing_margin(
     tether_weight_lb : array_like, optional
         Weight of a vertical tether held at a fixed size, lb; by default the
         tether sized to SF × survival tension.
+    survival_wind_kt : array_like, optional
+        Survival wind at the balloon, knots, broadcast against the volumes; by default
+        R1's profile at each altitude (:func:`tbal.wind.design_winds`).
 
     Returns
     -------

@@ -25,7 +25,8 @@ from ... import published, sizing
 from ...flighttest.oscillation import damping_ratio_from_amplitude_ratio
 from ...tethered.builder import BuiltBalloon, build
 from ...tethered.link_count import DEFAULT_LINK_COUNTS, LinkCount, links_needed
-from ...tethered.r1_geometry import r1_from_geometry, r1_system_design, r1_system_names
+from ...tethered.r1_geometry import (R1_LINK_TURN_DEG, R1_MIN_LINKS, r1_from_geometry,
+                                     r1_system_design, r1_system_names)
 from ...tethered.stability_band import (StabilityBand, damping_for_ratio, damping_margin,
                                         damping_sweep, stability_band)
 from ...tethered.stability_map import StabilityMap, stability_map
@@ -33,7 +34,7 @@ from ...units import KNOT_FPS
 
 __all__ = ["r1_built", "r1_maps", "map_summary", "band_winds", "r1_bands", "band_summary",
            "nlink_vs_xiv", "REFERENCE_LINKS", "EARLIER_LINK_LENGTH_FT", "earlier_link_rule",
-           "r1_link_counts", "link_count_summary", "link_count_curves", "r3_band", "reader_built",
+           "r1_link_counts", "link_count_summary", "link_count_curves", "link_count_numbers", "r3_band", "reader_built",
            "fin_stabilized"]
 
 
@@ -364,3 +365,57 @@ def fin_stabilized(damping: tuple[float, float] = (0.5, 2.0), shift: float = 0.0
         if p.lateral is not None and not p.lateral.stable and row["max_real_high_1_s"] < 0.0:
             out.append(name.removeprefix("r1_"))
     return tuple(out)
+
+
+def link_count_numbers() -> dict[str, object]:
+    """The numbers the "How many links" section states, computed from the link-count study.
+
+    A system's count is stated only where its finest chain has converged; the systems whose
+    finest chain still moves are named with that remaining change (in tolerances).
+
+    Returns
+    -------
+    dict of str to object
+        Name → value (str for counts and names, float otherwise), in the order the section
+        uses them.
+    """
+    links, curves = link_count_summary(), link_count_curves()
+    study = next(iter(r1_link_counts().values()))["operational"]  # the tolerances
+    converged = links["finest count converged"].astype(bool)
+    open_ended = list(links.index[~converged])
+    ops = {n.removeprefix("r1_"): r["operational"] for n, r in r1_link_counts().items()}
+    need = links["links needed, operational wind"][converged]
+    rule_ok = links["rule within tolerance"] & links["rule within tolerance, calm"].ne(False)
+    rep = links["reported lon. ζ, rule"]
+    lat = links["lat. growth rate, rule (1/s)"] / links["lat. growth rate, earlier rule (1/s)"]
+    return {
+        "first": str(int(curves["n_links"].min())),
+        "ref": str(int(links["finest count"].max())),
+        "etol": float(study.equilibrium_rtol),
+        "ftol": float(study.frequency_rtol),
+        "ztol": float(study.damping_atol),
+        "turn": float(R1_LINK_TURN_DEG),
+        "min_rule": str(R1_MIN_LINKS),
+        "open": ", ".join(open_ended) or "none",
+        "open_n": str(len(open_ended)),
+        "open_change": max([float(ops[n].finest_change) for n in open_ended], default=0.0),
+        "conv_n": str(int(converged.sum())),
+        "need_min": str(int(need.min())),
+        "need_max": str(int(need.max())),
+        "need_worst": ", ".join(need.index[need == need.max()]),
+        "short_max": float(links["link length needed (ft)"][converged].min()),
+        "calm_fewer": str(int((links["links needed, calm"][converged] < need).sum())),
+        "no_calm": ", ".join(links.index[links["links needed, calm"].isna()]) or "none",
+        "old_len": float(EARLIER_LINK_LENGTH_FT),
+        "old_ok": str(int(links["earlier rule within tolerance"].sum())),
+        "rule_ok": str(int((rule_ok & converged).sum())),
+        "rule_fails": ", ".join(links.index[~rule_ok & converged]),
+        "zold_lo": float(links["least lon. ζ, earlier rule"].min()),
+        "zold_hi": float(links["least lon. ζ, earlier rule"].max()),
+        "znew_lo": float(links["least lon. ζ, rule"].min()),
+        "znew_hi": float(links["least lon. ζ, rule"].max()),
+        "zrep_lo": float(rep.min()),
+        "zrep_hi": float(rep.max()),
+        "zrep_move": float((rep - links["reported lon. ζ, finest count"]).abs().max()),
+        "lat_move": float((lat - 1).abs().max()),
+    }
