@@ -19,6 +19,7 @@ from .validation import check_array, scalar_or_array
 
 __all__ = [
     "SURVIVAL_FACTOR",
+    "MAX_DESIGN_WIND_KT",
     "operational_wind_knots",
     "survival_wind_knots",
     "operational_wind_fps",
@@ -32,6 +33,10 @@ __all__ = [
 
 #: survival wind / operational wind (R1 §I).
 SURVIVAL_FACTOR: float = 1.3
+
+#: largest design wind a site may give, knots: twice the strongest winds measured at the
+#: heights balloons fly (jet-stream cores of about 250 kt); past it no answer is physical.
+MAX_DESIGN_WIND_KT: float = 500.0
 _MIN_ALT_FT = -350.0
 _MAX_ALT_FT = 155_000.0
 
@@ -333,10 +338,11 @@ def _wind_kt(value: object, name: str) -> float:
     try:
         v = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite number of knots in (0, inf) kt; "
+        raise ValueError(f"{name} must be a number of knots in (0, {MAX_DESIGN_WIND_KT:g}] kt; "
                          f"got {value!r}") from None
-    if not (np.isfinite(v) and v > 0.0):
-        raise ValueError(f"{name} must be a finite number of knots in (0, inf) kt; got {v:g} kt")
+    if not (np.isfinite(v) and 0.0 < v <= MAX_DESIGN_WIND_KT):
+        raise ValueError(f"{name} must be a number of knots in (0, {MAX_DESIGN_WIND_KT:g}] kt "
+                         f"(twice the strongest measured winds aloft); got {v:g} kt")
     return v
 
 
@@ -354,9 +360,10 @@ def design_winds(altitude_ft: float, survival_wind_kt: float | None = None,
     altitude_ft : float
         Design altitude, ft (above −350 ft).
     survival_wind_kt : float, optional
-        Survival wind at the balloon, knots, finite and > 0.
+        Survival wind at the balloon, knots, in (0, :data:`MAX_DESIGN_WIND_KT`].
     operational_wind_kt : float, optional
-        Operational wind at the balloon, knots, finite and > 0, at most the survival wind.
+        Operational wind at the balloon, knots, in (0, :data:`MAX_DESIGN_WIND_KT`], at most
+        the survival wind.
 
     Returns
     -------
@@ -365,7 +372,7 @@ def design_winds(altitude_ft: float, survival_wind_kt: float | None = None,
     Raises
     ------
     ValueError
-        For a wind that is not a finite number > 0 kt, or a survival wind below
+        For a wind outside (0, :data:`MAX_DESIGN_WIND_KT`] kt, or a survival wind below
         the operational one (naming the argument).
     """
     h = float(check_array(altitude_ft, "altitude_ft", _MIN_ALT_FT, _MAX_ALT_FT, lo_open=True,

@@ -18,10 +18,9 @@ import pandas as pd
 from numpy.typing import ArrayLike
 
 from ..balloon.shapes import get as get_shape
-from ..cable import tethers
 from ..validation import check_array, check_range
 from ..wind import design_winds
-from .rules import tether_kind_checked
+from .rules import held_tether, tether_kind_checked, volume_range_checked
 from .static import (VOLUME_FLOOR_FT3, VOLUME_RANGE_FT3, XTOL_FT3, minimum_static_volume,
                      sizing_margin)
 
@@ -134,18 +133,9 @@ def minimum_static_volumes(
     h, pay = (np.ravel(a).copy() for a in np.broadcast_arrays(h, pay))
     short = check_range(amgal_shortfall, "amgal_shortfall", 0.0, 0.1)
     ex = check_range(excess_buoyancy, "excess_buoyancy", 0.0, 0.499)
-    lo0, hi = (float(x) for x in volume_range_ft3)
-    if not 0.0 < lo0 < hi:
-        raise ValueError(
-            f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
-    fixed_wt = None
-    if tether_strength_lb is not None:
-        try:
-            t = (tethers.amgal(tether_strength_lb) if kind == "amgal"
-                 else tethers.nolaro(tether_strength_lb, rule="auto"))
-        except ValueError as exc:  # name the caller's argument, not the tether's
-            raise ValueError(f"tether_strength_lb: {exc}") from None
-        fixed_wt = t.weight_lb_per_ft * h
+    lo0, hi = volume_range_checked(volume_range_ft3)
+    fixed_wt = (None if tether_strength_lb is None
+                else held_tether(kind, tether_strength_lb).weight_lb_per_ft * h)
 
     v_s = None  # R1's profile at each altitude, or the site's survival wind at every point
     if h.size and (survival_wind_kt is not None or operational_wind_kt is not None):

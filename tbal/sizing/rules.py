@@ -18,6 +18,8 @@ from ..units import IN_FT
 from ..validation import check_range
 
 __all__ = [
+    "held_tether",
+    "volume_range_checked",
     "TETHER_KINDS",
     "R1_AMGAL_SHORTFALL",
     "tether_kind_checked",
@@ -155,3 +157,53 @@ def sized_tether(tether_kind: str, required_lb: ArrayLike, shortfall: float
     dia = np.where(ok, sizes["diameter_in"].to_numpy()[j] * IN_FT, np.inf)
     wt = np.where(ok, sizes["weight_lb_per_kft"].to_numpy()[j] / 1000.0, np.inf)
     return strength, dia, wt
+
+
+def held_tether(tether_kind: str, tether_strength_lb: float) -> tethers.Tether:
+    """The tether a sizing holds at a given breaking strength (``tether_strength_lb``).
+
+    Parameters
+    ----------
+    tether_kind : {"nolaro", "amgal"}
+        Tether construction (checked).
+    tether_strength_lb : float
+        Breaking strength, lb: NOLARO from R1 Table IX (outside it, its construction
+        relations) or the Amgal size of this strength.
+
+    Returns
+    -------
+    tbal.cable.tethers.Tether
+
+    Raises
+    ------
+    ValueError
+        Naming ``tether_strength_lb`` when no such tether exists.
+    """
+    try:
+        return (tethers.amgal(tether_strength_lb) if tether_kind == "amgal"
+                else tethers.nolaro(tether_strength_lb, rule="auto"))
+    except ValueError as exc:  # name the caller's argument, not the tether's
+        raise ValueError(f"tether_strength_lb: {exc}") from None
+
+
+def volume_range_checked(volume_range_ft3: tuple[float, float]) -> tuple[float, float]:
+    """The volumes a sizing searches, ft³, checked increasing and positive.
+
+    Parameters
+    ----------
+    volume_range_ft3 : tuple of float
+        (lowest, highest) volume, ft³.
+
+    Returns
+    -------
+    tuple of float
+
+    Raises
+    ------
+    ValueError
+        Naming ``volume_range_ft3`` unless 0 < lowest < highest.
+    """
+    lo, hi = (float(x) for x in volume_range_ft3)
+    if not 0.0 < lo < hi:
+        raise ValueError(f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
+    return lo, hi

@@ -39,7 +39,8 @@ from .. import wind as r1_wind
 from ..cable import tethers
 from .summaries import SystemSummary, system
 from ..balloon.shapes import get as get_shape
-from .rules import (design_inputs, safety_factor, sized_tether, tether_kind_checked)
+from .rules import (design_inputs, held_tether, safety_factor, sized_tether, tether_kind_checked,
+                    volume_range_checked)
 from ..validation import check_array, check_range
 from ..weights import HELIUM_PURITY, balloon_weight
 
@@ -320,17 +321,9 @@ def minimum_static_volume(
     ex = check_range(excess_buoyancy, "excess_buoyancy", 0.0, 0.499)
     dw = r1_wind.design_winds(h, survival_wind_kt, operational_wind_kt)
     v_s = dw.survival_kt
-    lo, hi = (float(x) for x in volume_range_ft3)
-    if not 0.0 < lo < hi:
-        raise ValueError(f"volume_range_ft3 must be increasing and positive, got {volume_range_ft3!r}")
-    fixed_wt = None
-    if tether_strength_lb is not None:
-        try:
-            t = (tethers.amgal(tether_strength_lb) if kind == "amgal"
-                 else tethers.nolaro(tether_strength_lb, rule="auto"))
-        except ValueError as exc:  # name the caller's argument, not the tether's
-            raise ValueError(f"tether_strength_lb: {exc}") from None
-        fixed_wt = t.weight_lb_per_ft * h
+    lo, hi = volume_range_checked(volume_range_ft3)
+    fixed_wt = (None if tether_strength_lb is None
+                else held_tether(kind, tether_strength_lb).weight_lb_per_ft * h)
 
     def margin(v: np.ndarray) -> np.ndarray:
         return sizing_margin(shape, np.atleast_1d(np.asarray(v, dtype=float)), h, pay, kind,
@@ -506,8 +499,7 @@ def sizing_result(
     if tether_strength_lb is not None:
         # the tether is held at a given size: its static weight is the sizing criterion
         reasons = [r for r in reasons if "vertical tether" not in r and "short of SF" not in r]
-        fixed = (tethers.amgal(tether_strength_lb) if summ.tether_kind == "amgal"
-                 else tethers.nolaro(tether_strength_lb, rule="auto"))
+        fixed = held_tether(summ.tether_kind, tether_strength_lb)
         if fixed.breaking_strength_lb < summ.required_breaking_strength_lb:
             reasons.append(
                 f"the fixed {fixed.breaking_strength_lb:,.0f} lb tether is below SF × survival "

@@ -37,7 +37,7 @@ import numpy as np
 from ..units import DEG
 from ..validation import check_array
 
-__all__ = ["MAX_SPEED_FACTOR", "WindSpeedStep", "WindSpeedRamp", "WindDirectionShift", "WindChanges"]
+__all__ = ["MAX_SPEED_FACTOR", "WindChange", "WindSpeedStep", "WindSpeedRamp", "WindDirectionShift", "WindChanges"]
 
 #: largest speed factor accepted, a wind ten times the steady profile.
 MAX_SPEED_FACTOR: float = 10.0
@@ -68,8 +68,61 @@ def _edges(start_s: float, ramp_s: float) -> tuple[float, ...]:
     return (start_s,) if ramp_s == 0.0 else (start_s, start_s + ramp_s)
 
 
+class WindChange:
+    """What every wind change shares: f(t) = s(t)·(cos χ(t), −sin χ(t), 0).
+
+    A subclass gives its speed factor :meth:`speed_factor` or its turn :meth:`turn_rad`
+    (each unchanged by default: one and zero) and its ``breakpoints``.
+    """
+
+    def speed_factor(self, t: float) -> float:
+        """Speed factor s(t) of the wind profile (unchanged by default: one).
+
+        Parameters
+        ----------
+        t : float
+            Time, s.
+
+        Returns
+        -------
+        float
+            Wind speed over the steady speed at every height.
+        """
+        return 1.0
+
+    def turn_rad(self, t: float) -> float:
+        """Turn χ(t) of the wind's direction (none by default: zero).
+
+        Parameters
+        ----------
+        t : float
+            Time, s.
+
+        Returns
+        -------
+        float
+            Turn, rad (positive veers the wind).
+        """
+        return 0.0
+
+    def __call__(self, t: float) -> np.ndarray:
+        """Wind factor f(t): the wind at height h is U(h)·f(t).
+
+        Parameters
+        ----------
+        t : float
+            Time, s.
+
+        Returns
+        -------
+        ndarray
+            (X, Y, Z) components, dimensionless, shape (3,).
+        """
+        return _vector(self.speed_factor(t), self.turn_rad(t))
+
+
 @dataclass(frozen=True)
-class WindSpeedStep:
+class WindSpeedStep(WindChange):
     """The whole wind profile scaled by a factor from a time on: U(h) → factor·U(h).
 
     Parameters
@@ -127,36 +180,6 @@ class WindSpeedStep:
         """
         return self.factor if t >= self.start_s else 1.0
 
-    def turn_rad(self, t: float) -> float:
-        """Turn χ(t) of the wind's direction (none: zero).
-
-        Parameters
-        ----------
-        t : float
-            Time, s.
-
-        Returns
-        -------
-        float
-            Turn, rad (positive veers the wind).
-        """
-        return 0.0
-
-    def __call__(self, t: float) -> np.ndarray:
-        """Wind factor f(t): the wind at height h is U(h)·f(t).
-
-        Parameters
-        ----------
-        t : float
-            Time, s.
-
-        Returns
-        -------
-        ndarray
-            (X, Y, Z) components, dimensionless, shape (3,).
-        """
-        return _vector(self.speed_factor(t), 0.0)
-
 
 def _ratio(from_fps: float, to_fps: float) -> float:
     v0 = float(check_array(from_fps, "from_fps", 0.0, lo_open=True, unit="ft/s"))
@@ -165,7 +188,7 @@ def _ratio(from_fps: float, to_fps: float) -> float:
 
 
 @dataclass(frozen=True)
-class WindSpeedRamp:
+class WindSpeedRamp(WindChange):
     """The whole wind profile scaled linearly from one factor to another over a time.
 
     Parameters
@@ -235,39 +258,9 @@ class WindSpeedRamp:
         a = _fraction(t, self.start_s, self.ramp_s)
         return self.from_factor + a * (self.to_factor - self.from_factor)
 
-    def turn_rad(self, t: float) -> float:
-        """Turn χ(t) of the wind's direction (none: zero).
-
-        Parameters
-        ----------
-        t : float
-            Time, s.
-
-        Returns
-        -------
-        float
-            Turn, rad (positive veers the wind).
-        """
-        return 0.0
-
-    def __call__(self, t: float) -> np.ndarray:
-        """Wind factor f(t): the wind at height h is U(h)·f(t).
-
-        Parameters
-        ----------
-        t : float
-            Time, s.
-
-        Returns
-        -------
-        ndarray
-            (X, Y, Z) components, dimensionless, shape (3,).
-        """
-        return _vector(self.speed_factor(t), 0.0)
-
 
 @dataclass(frozen=True)
-class WindDirectionShift:
+class WindDirectionShift(WindChange):
     """The whole wind profile turned by an angle, at once or over a time.
 
     Parameters
@@ -296,21 +289,6 @@ class WindDirectionShift:
         """Start (and end, for a ramp) of the turn, s."""
         return _edges(self.start_s, self.ramp_s)
 
-    def speed_factor(self, t: float) -> float:
-        """Speed factor s(t) of the wind profile (unchanged: one).
-
-        Parameters
-        ----------
-        t : float
-            Time, s.
-
-        Returns
-        -------
-        float
-            Wind speed over the steady speed at every height.
-        """
-        return 1.0
-
     def turn_rad(self, t: float) -> float:
         """Turn χ(t) of the wind's direction.
 
@@ -326,27 +304,9 @@ class WindDirectionShift:
         """
         return _fraction(t, self.start_s, self.ramp_s) * self.turn_deg * DEG
 
-    def __call__(self, t: float) -> np.ndarray:
-        """Wind factor f(t): the wind at height h is U(h)·f(t).
-
-        Parameters
-        ----------
-        t : float
-            Time, s.
-
-        Returns
-        -------
-        ndarray
-            (X, Y, Z) components, dimensionless, shape (3,).
-        """
-        return _vector(1.0, self.turn_rad(t))
-
-
-_CHANGES = (WindSpeedStep, WindSpeedRamp, WindDirectionShift)
-
 
 @dataclass(frozen=True)
-class WindChanges:
+class WindChanges(WindChange):
     """Several wind changes at once: their speed factors multiply and their turns add.
 
     Parameters
@@ -359,7 +319,7 @@ class WindChanges:
 
     def __post_init__(self) -> None:
         c = tuple(self.changes)
-        if not c or not all(isinstance(x, _CHANGES) for x in c):
+        if not c or not all(isinstance(x, WindChange) and not isinstance(x, WindChanges) for x in c):
             raise ValueError("changes must be a non-empty sequence of WindSpeedStep, WindSpeedRamp "
                              "or WindDirectionShift")
         object.__setattr__(self, "changes", c)
@@ -399,17 +359,3 @@ class WindChanges:
         """
         return float(sum(c.turn_rad(t) for c in self.changes))
 
-    def __call__(self, t: float) -> np.ndarray:
-        """Wind factor f(t): the wind at height h is U(h)·f(t).
-
-        Parameters
-        ----------
-        t : float
-            Time, s.
-
-        Returns
-        -------
-        ndarray
-            (X, Y, Z) components, dimensionless, shape (3,).
-        """
-        return _vector(self.speed_factor(t), self.turn_rad(t))

@@ -18,7 +18,7 @@ WINDS = st.one_of(st.none(), st.floats(allow_nan=True, allow_infinity=True, widt
 @given(h=st.floats(0.0, 60_000.0), s=WINDS, o=WINDS)
 def test_design_winds_are_refused_naming_the_argument_or_ordered_and_positive(h, s, o):
     def bad(v):
-        return v is not None and not (math.isfinite(v) and v > 0.0)
+        return v is not None and not (math.isfinite(v) and 0.0 < v <= wind.MAX_DESIGN_WIND_KT)
 
     if bad(s) or bad(o) or (s is not None and o is not None and s < o):
         try:

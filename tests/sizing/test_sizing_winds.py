@@ -107,13 +107,13 @@ def test_built_system_hangs_in_the_site_operational_wind():
     assert any(src[0] == "wind" and src[1] == "given" for src in design.input_sources)
 
 
-@pytest.mark.parametrize("bad", [0.0, -1.0, math.nan, math.inf, "abc", None])
+@pytest.mark.parametrize("bad", [0.0, -1.0, math.nan, math.inf, 501.0, "abc", None])
 @pytest.mark.parametrize("name", ["survival_wind_kt", "operational_wind_kt"])
 def test_bad_winds_are_refused_naming_the_argument_and_range(name, bad):
     if bad is None:  # None is the default (R1's profile), not a bad value
         assert sizing.size("bj", H_FT, PAYLOAD_LB, "nolaro", **{name: bad}).winds.from_r1_profile
         return
-    with pytest.raises(ValueError, match=rf"{name} must be a finite number of knots in \(0, inf\) kt"):
+    with pytest.raises(ValueError, match=rf"{name} must be a number of knots in \(0, 500\] kt"):
         sizing.size("bj", H_FT, PAYLOAD_LB, "nolaro", **{name: bad})
     with pytest.raises(ValueError, match=name):
         sizing.system("bj", 46_000.0, 5000.0, 1500.0, "nolaro", **{name: bad})
