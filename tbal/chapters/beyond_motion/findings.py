@@ -325,15 +325,35 @@ def r3_band(scales: tuple[float, ...] = tuple(np.round(np.linspace(0.5, 2.0, 16)
 
 @lru_cache(maxsize=None)
 def reader_built(shape: str, altitude_ft: float, payload_lb: float, tether_kind: str,
-                 volume_ft3: float | None = None, wind_scale: float = 1.0) -> BuiltBalloon:
+                 volume_ft3: float | None = None, wind_scale: float = 1.0,
+                 operational_wind_kt: float | None = None) -> BuiltBalloon:
     """A reader's system: R1's sizing (or the given volume), built from its geometry.
 
-    The wind profile is R1's operational one times ``wind_scale``; the confluence point is
-    placed by the moment balance in that wind (:func:`tbal.tethered.r1_geometry.r1_system_design`).
+    Parameters
+    ----------
+    shape, tether_kind : str
+        R1 shape and tether construction.
+    altitude_ft, payload_lb : float
+        Design altitude (ft) and payload (lb).
+    volume_ft3 : float, optional
+        Hull volume, ft³; by default the minimum static volume of R1's rules.
+    wind_scale : float
+        Factor on the map's wind profile (> 0; 1: the design profile).
+    operational_wind_kt : float, optional
+        The site's operational wind at the balloon, knots (survival 1.3 times it); by default
+        R1's profile at the altitude (:func:`tbal.wind.design_winds`).  It sizes the hull and
+        the tether and scales the wind profile the system flies in.
+
+    Returns
+    -------
+    BuiltBalloon
+        Its confluence point placed by the moment balance in its operational wind
+        (:func:`tbal.tethered.r1_geometry.r1_system_design`).
     """
-    v = sizing.size(shape, altitude_ft, payload_lb, tether_kind).volume_ft3 if volume_ft3 is None \
-        else float(volume_ft3)
-    summ = sizing.system(shape, float(v), altitude_ft, payload_lb, tether_kind)
+    winds = dict(operational_wind_kt=operational_wind_kt)
+    v = (sizing.size(shape, altitude_ft, payload_lb, tether_kind, **winds).volume_ft3
+         if volume_ft3 is None else float(volume_ft3))
+    summ = sizing.system(shape, float(v), altitude_ft, payload_lb, tether_kind, **winds)
     d = r1_system_design(summ)
     if wind_scale != 1.0:
         from dataclasses import replace
