@@ -200,9 +200,10 @@ def _mass(c: EquationConstants, k: _Kinematics) -> np.ndarray:
 
 def _forces(c: EquationConstants, k: _Kinematics, qd: np.ndarray, t: float, gust: Forcing | None,
             confluence_force: Forcing | None, datum_ft: float, ops, detail: bool,
-            wind_change: Forcing | None = None):
+            wind_change: Forcing | None = None, tables: tuple | None = None):
     """Q (…, n) and, with ``detail``, the loads of :class:`MotionLoads`."""
     s = c.system
+    lon_table, lat_table = (s.longitudinal_table, s.lateral_table) if tables is None else tables
     nl2 = k.d.shape[-1]
     lead = qd.shape[:-1]
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = k.rot
@@ -251,8 +252,8 @@ def _forces(c: EquationConstants, k: _Kinematics, qd: np.ndarray, t: float, gust
     speed = ops.sqrt(vrx * vrx + vry * vry + vrz * vrz)
     alpha = ops.atan2(v_a[2], v_a[0])
     beta = ops.asin_clip(vby / ops.positive(ops.sqrt(vbx * vbx + vby * vby + vbz * vbz)))
-    cl, cd, cm = s.longitudinal_table(alpha / DEG)
-    cy, cn, cr = s.lateral_table(beta / DEG)
+    cl, cd, cm = lon_table(alpha / DEG)
+    cy, cn, cr = lat_table(beta / DEG)
     ref_c = s.ref_length_ft
     qbar = 0.5 * rho_air * speed * speed
     qs = qbar * s.ref_area_ft2
@@ -389,7 +390,8 @@ class MotionLoads:
 def evaluate(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float = 0.0,
              gust: Forcing | None = None, confluence_force: Forcing | None = None,
              datum_ft: float | None = None, accelerations: bool = False,
-             wind_change: Forcing | None = None) -> MotionLoads:
+             wind_change: Forcing | None = None,
+             tables_at: tuple[float, float] | None = None) -> MotionLoads:
     """The equations of motion at one state or a batch: forces, loads, air data.
 
     Parameters
@@ -412,6 +414,12 @@ def evaluate(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float 
     wind_change : callable, optional
         ``wind_change(t)`` → dimensionless (3,) f: the wind at every height h becomes
         U(h)·f (X, Y, Z) instead of U(h) along +X (:mod:`tbal.tethered.wind_shifts`).
+    tables_at : tuple of float, optional
+        (α, β), rad: every state reads the aerodynamic tables in the intervals that hold
+        these angles, extended linearly beyond them
+        (:meth:`tbal.tethered.system.CoefficientTable.segment`), so that the loads have no
+        kink at a grid point near them (for differentiating there); default the tables as
+        they are.
 
     Returns
     -------
@@ -422,7 +430,15 @@ def evaluate(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float 
     ops = _One if qb.ndim == 1 else _Many
     k = _Kinematics(c, qb, ops)
     datum = system.ground_altitude_ft if datum_ft is None else float(datum_ft)
-    qgen, extra = _forces(c, k, qdb, t, gust, confluence_force, datum, ops, True, wind_change)
+    tables = None
+    if tables_at is not None:
+        a0, b0 = (float(x) for x in tables_at)
+        if not (np.isfinite(a0) and np.isfinite(b0)):
+            raise ValueError(f"tables_at must be two finite angles (rad), got {tables_at!r}")
+        tables = (system.longitudinal_table.segment(a0 / DEG),
+                  system.lateral_table.segment(b0 / DEG))
+    qgen, extra = _forces(c, k, qdb, t, gust, confluence_force, datum, ops, True, wind_change,
+                          tables)
     acc = _solve(_mass(c, k), qgen) if accelerations else None
     return MotionLoads(generalized_forces=qgen, accelerations=acc, **extra)
 

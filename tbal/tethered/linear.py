@@ -13,6 +13,17 @@ difference returns h times its coefficient, a spurious damping (and, through its
 coupling, growth of about 1e-4 of the natural frequency); the extrapolation cancels that term
 exactly and keeps second-order accuracy where the loads are smooth.
 
+The aerodynamic tables are linear between their grid points (Table IV/V), so the loads have a
+kink wherever α or β crosses one; a trim near a grid point (R1's BJ 500k trims at
+α = 8.9989°, 0.0011° below the 9° point) puts the perturbed states of a difference on both
+sides of it and the quotient mixes the two intervals' slopes, by an amount that depends on the
+step.  Every perturbed state therefore reads the tables in the intervals that hold the trim's
+α and β, extended linearly (``tables_at`` of :func:`tbal.tethered.equations.evaluate`): the
+matrices are the derivatives of the model's loads at the trim, in the interval the model itself
+uses there (the one below a grid point the trim sits exactly on).  With this, BETA and GAMMA
+change by at most 1.1e-8 (relative to their largest entry) between steps 1e-5 and 5e-6 for
+R3's printouts and R1's systems.
+
 split into R3's longitudinal (θ, γ₁..γ_N) and lateral (ψ, φ, σ₁..σ_N) blocks
 (at the symmetric equilibrium the cross blocks vanish).  Roots, natural
 frequencies and damping ratios come from python-control; modes are labelled
@@ -211,8 +222,10 @@ def linearize(system: TetheredBalloon, q0: np.ndarray | None = None,
               trim: dict | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Linearization M(q₀), −∂Q/∂q̇, −∂Q/∂q of the 3-D model by central differences.
 
-    The velocity derivatives are extrapolated from two steps (module docstring), so
-    calm air linearizes to zero drag damping.
+    The velocity derivatives are extrapolated from two steps, so calm air linearizes to zero
+    drag damping, and every state reads the aerodynamic tables in the trim's intervals, so a
+    trim beside a table grid point gets the derivative there, not a step-dependent mix of
+    the slopes either side (module docstring).
 
     Parameters
     ----------
@@ -243,7 +256,9 @@ def linearize(system: TetheredBalloon, q0: np.ndarray | None = None,
     zeros = np.zeros((2 * m, n))
     qs = np.concatenate([q0 + eye, q0 - eye, np.tile(q0, (4 * m + 1, 1))])
     qds = np.concatenate([zeros, eye, -eye, eye / 2, -eye / 2, np.zeros((1, n))])
-    loads = evaluate(system, qs, qds, datum_ft=datum)
+    trim_loads = evaluate(system, q0, np.zeros(n), datum_ft=datum)
+    at = (float(trim_loads.alpha_rad), float(trim_loads.beta_rad))
+    loads = evaluate(system, qs, qds, datum_ft=datum, tables_at=at)
     f = loads.generalized_forces[:, idx]
     gamma = -(f[:m] - f[m:2 * m]).T / (2 * _H)
     beta_h = -(f[2 * m:3 * m] - f[3 * m:4 * m]).T / (2 * _H)
@@ -251,7 +266,7 @@ def linearize(system: TetheredBalloon, q0: np.ndarray | None = None,
     beta = 2 * beta_h2 - beta_h  # cancels the O(h) term of |v| v at v = 0 (module docstring)
     alpha = mass_matrix(system, q0)[np.ix_(idx, idx)]
     if trim is not None:
-        trim["qbar"] = float(loads.dynamic_pressure_psf[-1])
+        trim["qbar"] = float(trim_loads.dynamic_pressure_psf)
     return alpha, beta, gamma
 
 

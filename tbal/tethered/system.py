@@ -118,6 +118,28 @@ class CoefficientTable:
         """
         return self.slope[:, self.interval(x, side)]
 
+    def segment(self, x: float, side: str = "left") -> "CoefficientTable":
+        """The interval used at ``x`` as a table of its own, extended linearly both ways.
+
+        Its values agree with this table's throughout that interval; beyond it they follow
+        the interval's slopes instead of the next ones, so the coefficients have no kink at
+        the neighbouring grid points (for differentiating at ``x``).
+
+        Parameters
+        ----------
+        x : float
+            Abscissa, deg.
+        side : str
+            ``"left"`` or ``"right"`` (see :meth:`interval`).
+
+        Returns
+        -------
+        CoefficientTable
+            Two grid points.
+        """
+        i = int(self.interval(float(x), side))
+        return CoefficientTable(self.grid[i:i + 2], self.values[:, i:i + 2])
+
 
 @dataclass(frozen=True)
 class TetheredBalloon:
