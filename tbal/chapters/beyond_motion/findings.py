@@ -391,7 +391,8 @@ def link_count_numbers() -> dict[str, object]:
     """The numbers the "How many links" section states, computed from the link-count study.
 
     A system's count is stated only where its finest chain has converged; the systems whose
-    finest chain still moves are named with that remaining change (in tolerances).
+    finest chain still moves are named with that remaining change (in tolerances), and the
+    converged ones' largest remaining change is ``settled_change``.
 
     Returns
     -------
@@ -419,6 +420,8 @@ def link_count_numbers() -> dict[str, object]:
         "open": ", ".join(open_ended) or "none",
         "open_n": str(len(open_ended)),
         "open_change": max([float(ops[n].finest_change) for n in open_ended], default=0.0),
+        "settled_change": max([float(ops[n].finest_change) for n in links.index[converged]],
+                              default=0.0),
         "conv_n": str(int(converged.sum())),
         "need_min": str(int(need.min())),
         "need_max": str(int(need.max())),
