@@ -55,7 +55,6 @@ the same equations lives in ``tests/oracles/tethered_reference.py``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
@@ -66,6 +65,7 @@ from ..units import DEG
 from ..validation import check_array
 from .constants import EquationConstants, equation_constants
 from .coordinates import body_point, coordinate_names, index
+from .motion_loads import MotionLoads
 from .system import TetheredBalloon
 
 __all__ = [
@@ -341,50 +341,6 @@ def _pair(system: TetheredBalloon, q, qdot, squeeze: bool = True
     if np.shape(qdot) != shape:
         raise ValueError(f"qdot must have the shape of q {shape}, got {np.shape(qdot)}")
     return qb, qdb, shape
-
-
-@dataclass(frozen=True)
-class MotionLoads:
-    """One evaluation of the equations of motion (single state or batch ``...``).
-
-    Attributes
-    ----------
-    generalized_forces : ndarray
-        Q, ft·lb per rad, shape ``(..., 2N+3)``.
-    accelerations : ndarray or None
-        q̈, rad/s², same shape (None unless asked for).
-    link_force_lb : ndarray
-        Weight plus normal drag on each link, world axes (X downwind, Y right,
-        Z up), ``(..., N, 3)``, lb.
-    top_force_lb : ndarray
-        Force of the balloon and payload on C (aerodynamic force plus gross
-        lift minus balloon and payload weight), ``(..., 3)``, lb.
-    tension_lb : ndarray
-        Tether tension at the nodes, anchor first, ``(..., N+1)``, lb (the
-        magnitude of the static load carried above each node: exact at rest).
-    aero_force_lb : ndarray
-        Balloon aerodynamic force, world axes, ``(..., 3)``, lb.
-    aero_moment_ftlb : ndarray
-        Aerodynamic moment about A, body axes (roll, pitch, yaw), ``(..., 3)``, ft·lb.
-    dynamic_pressure_psf : ndarray
-        q̄ at the airspeed point, lb/ft².
-    airspeed_fps : ndarray
-        Airspeed at the airspeed point, ft/s.
-    alpha_rad, beta_rad : ndarray
-        Angle of attack and sideslip, rad.
-    """
-
-    generalized_forces: np.ndarray
-    accelerations: np.ndarray | None
-    link_force_lb: np.ndarray
-    top_force_lb: np.ndarray
-    tension_lb: np.ndarray
-    aero_force_lb: np.ndarray
-    aero_moment_ftlb: np.ndarray
-    dynamic_pressure_psf: np.ndarray
-    airspeed_fps: np.ndarray
-    alpha_rad: np.ndarray
-    beta_rad: np.ndarray
 
 
 def evaluate(system: TetheredBalloon, q: np.ndarray, qdot: np.ndarray, t: float = 0.0,
